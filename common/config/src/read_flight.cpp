@@ -129,6 +129,11 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   p.reentry_end_altitude_m = need(r.has_reentry_end_altitude_m(), r.reentry_end_altitude_m(), "reentry_end_altitude_m");
   if (p.reentry_end_altitude_m >= p.reentry_start_altitude_m)
     doc.fail({{"reuse"}, {"reentry_end_altitude_m"}}, "must be below reentry_start_altitude_m");
+  if (r.has_reentry_target_speed_mps()) {
+    if (!(r.reentry_target_speed_mps() > 0 && std::isfinite(r.reentry_target_speed_mps())))
+      doc.fail({{"reuse"}, {"reentry_target_speed_mps"}}, "must be a positive speed");
+    p.reentry_target_speed_mps = r.reentry_target_speed_mps();
+  }
   if (!r.has_landing_burn_start_altitude_m()) doc.fail(at, "has no landing_burn_start_altitude_m (fixed, or free to be solved)");
   const auto& landing = r.landing_burn_start_altitude_m();
   if (landing.has_min() || landing.has_max()) {

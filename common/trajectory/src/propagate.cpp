@@ -14,7 +14,7 @@ namespace srlv {
 namespace {
 
 // Events of a phase, in the order of the root functions.
-enum class RootKind { end_time, propellant, descending, ascending, vertical_speed, ground, dynamic_pressure, axial_acceleration,
+enum class RootKind { end_time, propellant, descending, ascending, vertical_speed, speed, ground, dynamic_pressure, axial_acceleration,
                       angle_of_attack, heat_flux };
 
 struct Root {
@@ -58,6 +58,7 @@ double root_value(const Root& root, const Phase& p, const FlightConditions& c, d
     case RootKind::descending: return c.altitude_m - p.descending_through_m[root.index];
     case RootKind::ascending: return c.altitude_m - p.ascending_through_m[root.index];
     case RootKind::vertical_speed: return c.vertical_speed_mps;
+    case RootKind::speed: return c.speed_mps - p.stop_below_speed_mps;
     case RootKind::ground: return c.altitude_m - p.ground_altitude_m;
     case RootKind::dynamic_pressure: return c.dynamic_pressure_Pa - p.limits.max_dynamic_pressure_Pa;
     case RootKind::axial_acceleration: return c.axial_acceleration_g - p.limits.max_axial_acceleration_g;
@@ -83,6 +84,7 @@ std::vector<Root> roots_of(const Phase& p) {
   for (std::size_t i = 0; i < p.descending_through_m.size(); ++i) roots.push_back({RootKind::descending, static_cast<int>(i), -1});
   for (std::size_t i = 0; i < p.ascending_through_m.size(); ++i) roots.push_back({RootKind::ascending, static_cast<int>(i), +1});
   if (p.stop_when_vertical_speed_rises_through_zero) roots.push_back({RootKind::vertical_speed, -1, +1});
+  if (p.stop_below_speed_mps > 0) roots.push_back({RootKind::speed, -1, -1});
   roots.push_back({RootKind::ground, -1, -1});
   if (p.limits.max_dynamic_pressure_Pa > 0) roots.push_back({RootKind::dynamic_pressure, -1, +1});
   if (p.limits.max_axial_acceleration_g > 0) roots.push_back({RootKind::axial_acceleration, -1, +1});
@@ -316,6 +318,7 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
         case RootKind::descending: stop = {StopReason::descending_altitude, root.index, ""}, terminal = true; break;
         case RootKind::ascending: stop = {StopReason::ascending_altitude, root.index, ""}, terminal = true; break;
         case RootKind::vertical_speed: stop = {StopReason::vertical_speed_zero, -1, ""}, terminal = true; break;
+        case RootKind::speed: stop = {StopReason::speed_below, -1, ""}, terminal = true; break;
         case RootKind::ground: stop = {StopReason::ground, -1, ""}, terminal = true; break;
         default:
           record_violation(record, phase, root.kind, t, c.altitude_m);

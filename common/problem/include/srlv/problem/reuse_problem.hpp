@@ -5,8 +5,13 @@
 // altitude is not searched but solved in each evaluation, so that the stage stops at the ground:
 //   f1 = p (h_final - h_target), f2 = p v_final, f3 = p |d_final - d_target|
 //   p = 1e12 if v > 400 m/s and dd > 50 km, 1e9 if v > 100 m/s and dd > 10 km, 1e6 if v > 40 m/s and
-//       dd > 5 km, else 1 (a DRL return without a target distance counts dd = 0); a return that
-//       breaks a descent path constraint (200 kPa, 20 g) takes p = 1e6 at least (project addition).
+//       dd > 5 km, else 1 (a DRL return without a target distance counts dd = 0).
+// Project additions: a return that breaks a descent path constraint (200 kPa, 20 g), and an
+// infeasible return (its re-entry burn stopped the fall, or a burn ran out of propellant before the
+// stage was down) take p = 1e6 at least: never better than a 5 km miss at 40 m/s, finite, and still
+// ordered by how close they came (the altitude where the fall stopped, the speed the stage hit the
+// ground with, the distance). A return the integrator could not fly, or a parameter set the config
+// refuses, scores 1e15 on all three.
 
 #include <memory>
 
@@ -15,6 +20,13 @@
 #include "srlv/trajectory/simulate.hpp"
 
 namespace srlv::problem {
+
+inline constexpr double kPenaltyMultiplier = 1e6;  // p of Eq. 6.11's 5 km / 40 m/s case
+inline constexpr double kNotFlownFitness = 1e15;
+
+// The return could not be flown to the ground as planned: its re-entry burn stopped the fall, or a
+// burn ran out of propellant (and the stage did not land anyway).
+bool infeasible_return(const DescentResult& d);
 
 struct ReuseEvaluation {
   optim::Fitness fitness;

@@ -50,6 +50,7 @@ struct Phase {
   std::vector<double> descending_through_m;  // terminal altitude crossings, downward
   std::vector<double> ascending_through_m;   // and upward
   bool stop_when_vertical_speed_rises_through_zero = false;
+  double stop_below_speed_mps = 0;  // terminal when the relative speed falls through this (0: none)
   double ground_altitude_m = 0;   // terminal when reached going down
   PathLimits limits;
   bool heat_flux_constrained = false;
@@ -81,7 +82,7 @@ struct PropagationContext {
   double site_longitude_rad = 0;
 };
 
-enum class StopReason { end_time, propellant, descending_altitude, ascending_altitude, vertical_speed_zero, ground, violation,
+enum class StopReason { end_time, propellant, descending_altitude, ascending_altitude, vertical_speed_zero, speed_below, ground, violation,
                         failure, non_finite };
 
 struct PhaseStop {

@@ -66,6 +66,8 @@ struct ReturnPlan {
   double velocity_reduction_time_s = 0;   // DRL: retrograde burn right after separation (recommendation 10.1)
   double reentry_start_altitude_m = 70e3;
   double reentry_end_altitude_m = 40e3;
+  // The re-entry burn also ends when the relative speed falls to this (unset: at its end altitude only).
+  std::optional<double> reentry_target_speed_mps;
   double landing_burn_start_altitude_m = 5e3;
   bool solve_landing_burn_start = false;  // find the start altitude where the stage stops at the ground
   double landing_burn_start_min_m = 500;
@@ -149,11 +151,27 @@ struct AscentResult {
   std::vector<PhaseHistory> history;
 };
 
+// How a return ended.
+enum class ReturnEnd {
+  stopped,               // the landing burn stopped the fall, landing_altitude_m above the target
+  touchdown,             // the stage reached the ground with its landing burn on, at landing_speed_mps
+  ran_dry,               // a burn ran out of propellant before the fall was stopped: infeasible
+  reentry_burn_stopped,  // the re-entry burn stopped the fall (the stage would climb): infeasible
+  ground_before_landing_burn,  // the stage reached the ground before its landing burn
+  not_flown,             // no separation state, or the integration failed
+};
+const char* return_end_name(ReturnEnd e);
+
 struct DescentResult {
   bool flown = false;
+  ReturnEnd end = ReturnEnd::not_flown;
   std::string reason;  // why it ended as it did
+  // Where the burns really started and ended (0 and false: not flown), not the configured values.
+  bool reentry_burn_flown = false, landing_burn_flown = false;
   double boostback_time_s = 0, reentry_start_altitude_m = 0, reentry_end_altitude_m = 0;
-  double landing_burn_start_altitude_m = 0;
+  double reentry_start_speed_mps = 0, reentry_end_speed_mps = 0;  // relative to the ground
+  double landing_burn_start_altitude_m = 0, landing_burn_start_speed_mps = 0;
+  int landing_burn_trials = 0;         // landing burns flown by the start-altitude solver (0: fixed start)
   double landing_altitude_m = 0;       // above the landing target's altitude
   double landing_speed_mps = 0;
   double landing_distance_m = 0;       // from the target (RTLS: the launch site; DRL: the target downrange; NaN: no target)
