@@ -17,6 +17,7 @@ srlv_add_test(unit_trajectory SOURCES unit/trajectory_test.cpp DEPENDS srlv_vali
 srlv_add_test(unit_descent SOURCES unit/descent_test.cpp DEPENDS srlv_validation LABELS unit)
 srlv_add_test(unit_optimization SOURCES unit/optimization_test.cpp DEPENDS srlv_optimization LABELS unit)
 srlv_add_test(unit_problem SOURCES unit/problem_test.cpp DEPENDS srlv_problem LABELS unit)
+srlv_add_test(unit_reuse_problem SOURCES unit/reuse_problem_test.cpp DEPENDS srlv_problem LABELS unit)
 target_compile_definitions(unit_problem PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # Validation tests: the thesis's validation tables (section 3.5).

@@ -1,5 +1,6 @@
 // The flight of the Falcon 9 FT SES-10 case (DESIGN.md target: ascent and return under 2 ms median).
-// The right-hand-side evaluations are reported as counters.
+// The right-hand-side evaluations are reported as counters, with the landing burns the start solver
+// flew and whether the stage landed.
 #include <benchmark/benchmark.h>
 
 #include "srlv/validation/flight_cases.hpp"
@@ -31,12 +32,18 @@ BENCHMARK(BM_Ascent)->Unit(benchmark::kMicrosecond);
 
 void fly(benchmark::State& state, const Case& c) {
   long rhs = 0;
+  int trials = 0;
+  bool landed = false;
   for (auto _ : state) {
     auto f = srlv::simulate_flight(c.vehicle, c.mission, c.plan, srlv::FlightSettings{});
     rhs = f.ascent.rhs_evaluations + f.descent->rhs_evaluations;
+    trials = f.descent->landing_burn_trials;
+    landed = f.descent->landed;
     benchmark::DoNotOptimize(f);
   }
   state.counters["rhs_evaluations"] = static_cast<double>(rhs);
+  state.counters["landing_burn_trials"] = trials;  // landing burns flown by the start solver
+  state.counters["landed"] = landed;
 }
 
 void BM_AscentAndReturnFixedLandingBurn(benchmark::State& state) {

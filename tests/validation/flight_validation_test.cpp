@@ -2,6 +2,8 @@
 // 4.2; values in data/validation/table_4_2_ses10.csv, transcribed from the thesis).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "srlv/validation/flight_cases.hpp"
 #include "support/reference.hpp"
 
@@ -54,6 +56,34 @@ TEST_F(Ses10, TheStageLandsWithinTheRequirements) {
   // The drone ship was 626.9 km downrange; the thesis's model landed at 555.7 km: ours within 20 % of both.
   EXPECT_TRUE(within_relative(d.landing_downrange_m, 626.9e3, 0.20));
   EXPECT_TRUE(within_relative(d.landing_downrange_m, 555.7e3, 0.20));
+}
+
+TEST_F(Ses10, TheReentryBurnIsFlownBetweenItsAltitudes) {
+  // Configured 72 -> 38.5 km (Table 4.2's model values): the report gives where the burn really
+  // started and ended (1 m, the event's accuracy is far better), and it slows the stage.
+  const auto& d = *flown->flight.descent;
+  ASSERT_TRUE(d.reentry_burn_flown) << d.reason;
+  EXPECT_NEAR(d.reentry_start_altitude_m, 72000, 1.0);
+  EXPECT_NEAR(d.reentry_end_altitude_m, 38500, 1.0);
+  EXPECT_LT(d.reentry_end_speed_mps, d.reentry_start_speed_mps - 300);
+  EXPECT_TRUE(d.landing_burn_flown);
+  EXPECT_GE(d.landing_burn_start_altitude_m, 500);
+  EXPECT_LE(d.landing_burn_start_altitude_m, 15000);
+}
+
+TEST_F(Ses10, TheStageLandsWithoutGridFins) {
+  // Issue 10: with the re-entry burn ending at its altitude and the landing burn solved, the SES-10
+  // stage lands within REQ-TR-004/005 without any grid-fin drag, inside the descent's 200 kPa and
+  // 20 g (section 4.3).
+  auto plan = ses10_plan();
+  plan.grid_fin_axial_coefficient = 0;
+  const auto d = simulate_return(flown->vehicle, ses10_mission(), flown->flight.ascent, plan, FlightSettings{});
+  EXPECT_TRUE(d.landed) << d.reason;
+  EXPECT_LE(std::abs(d.landing_altitude_m), 1.0);
+  EXPECT_LE(d.landing_speed_mps, 5.0);
+  EXPECT_TRUE(d.violations.empty());
+  EXPECT_LT(d.max_dynamic_pressure_Pa, 200e3);
+  EXPECT_GT(d.propellant_left_kg, 0.0);
 }
 
 }  // namespace

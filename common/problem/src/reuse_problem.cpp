@@ -12,6 +12,16 @@ bool infeasible_return(const DescentResult& d) {
   return !d.landed && (d.end == ReturnEnd::reentry_burn_stopped || d.end == ReturnEnd::ran_dry);
 }
 
+optim::Fitness return_fitness(const DescentResult& d) {
+  if (!d.flown) return {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness}, 0};
+  const double v = d.landing_speed_mps;
+  const double dd = std::isnan(d.landing_distance_m) ? 0.0 : d.landing_distance_m;
+  double p = (v > 400 && dd > 50e3) ? 1e12 : (v > 100 && dd > 10e3) ? 1e9 : (v > 40 && dd > 5e3) ? 1e6 : 1.0;  // Eq. 6.11
+  if (!d.violations.empty()) p = std::max(p, kPenaltyMultiplier);  // a descent path constraint broken (section 4.3)
+  if (infeasible_return(d)) p = std::max(p, kPenaltyMultiplier);
+  return {{p * std::abs(d.landing_altitude_m), p * v, p * dd}, 0};  // Eq. 6.8-6.10
+}
+
 struct ReuseProblem::Prepared {
   config::Config base;
   std::string name;
@@ -53,14 +63,7 @@ ReuseEvaluation ReuseProblem::evaluate(std::span<const double> x) const {
     return out;
   }
   out.descent = simulate_return(p_->vehicle, inputs.mission, p_->ascent, inputs.plan, inputs.settings);
-  const auto& d = out.descent;
-  const double v = d.landing_speed_mps;
-  const double dd = std::isnan(d.landing_distance_m) ? 0.0 : d.landing_distance_m;
-  double p = (v > 400 && dd > 50e3) ? 1e12 : (v > 100 && dd > 10e3) ? 1e9 : (v > 40 && dd > 5e3) ? 1e6 : 1.0;  // Eq. 6.11
-  if (!d.violations.empty()) p = std::max(p, kPenaltyMultiplier);  // a descent path constraint broken (section 4.3)
-  if (infeasible_return(d)) p = std::max(p, kPenaltyMultiplier);
-  out.fitness = {{p * std::abs(d.landing_altitude_m), p * v, p * dd}, 0};  // Eq. 6.8-6.10
-  if (!d.flown) out.fitness = {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness}, 0};
+  out.fitness = return_fitness(out.descent);
   return out;
 }
 

@@ -28,6 +28,9 @@ inline constexpr double kNotFlownFitness = 1e15;
 // burn ran out of propellant (and the stage did not land anyway).
 bool infeasible_return(const DescentResult& d);
 
+// The three objectives of a flown (or not flown) return, as above.
+optim::Fitness return_fitness(const DescentResult& d);
+
 struct ReuseEvaluation {
   optim::Fitness fitness;
   DescentResult descent;
