@@ -311,6 +311,15 @@ TEST_F(AtmosphericReturn, SolvedReturnIsTheReturnFlownWithItsStart) {
   EXPECT_TRUE(fixed.landed) << fixed.reason;
   EXPECT_NEAR(fixed.landing_altitude_m, solved.landing_altitude_m, 0.5);
   EXPECT_NEAR(fixed.landing_speed_mps, solved.landing_speed_mps, 2.5);
+  // Recording the history flies the chosen trial again, step for step: the same landing, bit for bit.
+  FlightSettings recording;
+  recording.record_history = true;
+  plan.solve_landing_burn_start = true;
+  const auto recorded = simulate_return(vehicle, mission, ascent, plan, recording);
+  EXPECT_EQ(recorded.landing_altitude_m, solved.landing_altitude_m);
+  EXPECT_EQ(recorded.landing_speed_mps, solved.landing_speed_mps);
+  ASSERT_FALSE(recorded.history.empty());
+  EXPECT_EQ(recorded.history.back().name, "descent_landing_burn");
 }
 
 TEST_F(AtmosphericReturn, Falcon9EntryBurnAgainstTelemetry) {

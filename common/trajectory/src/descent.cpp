@@ -288,7 +288,6 @@ DescentResult fly(const ReturnContext& rc, const StateAt& separation, const std:
 //    where running dry and stopping coincide. Where it runs dry at the ground it meets "touched down
 //    at v" with a jump from 0 to -v: no start lands the stage, and the solver converges on the jump,
 //    the start that spends every kilogram before the ground (the nearest miss);
-//  - the speed at which the stage reached the ground with its burn on (or before it): too late.
 //  - the height the stage lacked when it reached the ground with its burn on (or before it), at
 //    speed v: v^2 / (2 (a_T - g)) with the landing burn's deceleration there: started too late.
 //    As a height, not a speed, the miss is nearly linear in the start altitude on both sides of
@@ -342,7 +341,7 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
   std::optional<Trial> best;
   const auto keep = [&](Trial t) {
     ++trials;
-    if (!best || landing_error(rc, t.d) < landing_error(rc, best->d)) best = t;
+    if (!best || (t.d.flown && (!best->d.flown || landing_error(rc, t.d) < landing_error(rc, best->d)))) best = t;
     return t;
   };
   const auto solved = [&] {
