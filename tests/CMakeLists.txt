@@ -14,6 +14,7 @@ srlv_add_test(unit_cost SOURCES unit/cost_test.cpp unit/cost_model_test.cpp DEPE
 srlv_add_test(unit_environment SOURCES unit/environment_test.cpp DEPENDS srlv_environment LABELS unit)
 srlv_add_test(unit_aerodynamics SOURCES unit/aerodynamics_test.cpp DEPENDS srlv_aerodynamics LABELS unit)
 srlv_add_test(unit_trajectory SOURCES unit/trajectory_test.cpp DEPENDS srlv_validation LABELS unit)
+srlv_add_test(unit_ascent SOURCES unit/ascent_test.cpp DEPENDS srlv_validation srlv_problem LABELS unit)
 srlv_add_test(unit_descent SOURCES unit/descent_test.cpp DEPENDS srlv_validation LABELS unit)
 srlv_add_test(unit_optimization SOURCES unit/optimization_test.cpp DEPENDS srlv_optimization LABELS unit)
 srlv_add_test(unit_problem SOURCES unit/problem_test.cpp DEPENDS srlv_problem LABELS unit)

@@ -66,7 +66,29 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   if (!(orbit.altitude_m() > 0)) doc.fail({{"mission"}, {"target_orbit"}, {"altitude_m"}}, "must be positive");
   m.target_altitude_m = orbit.altitude_m();
   if (orbit.has_inclination_deg()) m.target_inclination_rad = deg_to_rad(orbit.inclination_deg());
-  if (orbit.has_max_eccentricity()) m.max_eccentricity = orbit.max_eccentricity();
+  const FieldPath orbit_path = {{"mission"}, {"target_orbit"}};
+  const auto orbit_field = [&](std::string_view field) {
+    FieldPath path = orbit_path;
+    path.push_back({field});
+    return path;
+  };
+  if (orbit.has_inclination_deg() && !(orbit.inclination_deg() >= 0 && orbit.inclination_deg() <= 180))
+    doc.fail(orbit_field("inclination_deg"), "must be between 0 and 180");
+  if (orbit.has_max_eccentricity()) {
+    if (!(orbit.max_eccentricity() >= 0 && orbit.max_eccentricity() < 1)) doc.fail(orbit_field("max_eccentricity"), "must be in [0, 1)");
+    m.max_eccentricity = orbit.max_eccentricity();
+  }
+  m.criterion = orbit.criterion() == TargetOrbit::THESIS ? OrbitCriterion::thesis : OrbitCriterion::orbit;
+  if (orbit.has_altitude_tolerance()) {
+    if (!(orbit.altitude_tolerance() > 0 && orbit.altitude_tolerance() < 1)) doc.fail(orbit_field("altitude_tolerance"), "must be in (0, 1)");
+    m.altitude_tolerance = orbit.altitude_tolerance();
+  }
+  if (orbit.has_inclination_tolerance_deg()) {
+    if (!(orbit.inclination_tolerance_deg() > 0 && orbit.inclination_tolerance_deg() <= 180))
+      doc.fail(orbit_field("inclination_tolerance_deg"), "must be in (0, 180]");
+    m.inclination_tolerance_rad = deg_to_rad(orbit.inclination_tolerance_deg());
+  }
+  m.cutoff = orbit.cutoff() == TargetOrbit::BURNOUT ? UpperStageCutoff::burnout : UpperStageCutoff::target_energy;
   if (!m.launch_azimuth_rad && !m.target_inclination_rad)
     doc.fail(mission_path, "needs launch_azimuth_deg or target_orbit.inclination_deg");
   for (int k = 0; k < cfg.stage_size(); ++k) {
@@ -85,6 +107,8 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   }
   s.earth.use_j2 = fl.use_j2();
   m.ascent = read_limits(doc, fl.ascent(), m.ascent, "ascent");
+  m.meco_altitude_above_downrange =
+      fl.ascent().has_meco_altitude_above_downrange() ? fl.ascent().meco_altitude_above_downrange() : design.reuse.mode != ::srlv::ReuseMode::expendable;
 
   auto& p = in.plan;
   p.mode = design.reuse.mode;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "srlv/config/read_cost.hpp"
@@ -41,6 +42,39 @@ int launcher_case_of(const optim::Fitness& f, const LauncherProblemSettings& s) 
     return f.violation >= 1e6 ? 1 : f.violation >= 1 ? 2 : f.violation > 0 ? 3 : 4;
   const double v = f.objectives.front();
   return v >= 1e6 ? 1 : v < -2e9 ? 4 : v <= -1e5 ? 3 : 2;
+}
+
+double orbit_not_reached_fitness(const Mission& mission, const EarthModel& earth, const AscentResult& ascent) {
+  const double h_target = mission.target_altitude_m;
+  const auto& orbit = ascent.final_orbit;
+  const double a_target = earth.radius_m + h_target;
+  const double s_a = std::min(2.0, std::abs(orbit.semi_major_axis_m / a_target));  // Eq. 6.4
+  const double s_e = 1.0 - orbit.eccentricity;                                      // Eq. 6.5, a circular target
+  const double h = ascent.final_altitude_m;
+  const double p = h > 0.9 * h_target ? 16 : h > 0.8 * h_target ? 8 : h > 0.6 * h_target ? 4 : h > 0 ? 2 : 1;  // Eq. 6.6
+  // The ORBIT criterion adds the periapsis (a project addition, issue 10): Eq. 6.4-6.5 alone reward
+  // a high arc whose periapsis is underground as much as an orbit.
+  const double s_p = mission.criterion == OrbitCriterion::orbit && orbit.eccentricity < 1
+                         ? std::clamp(orbit.periapsis_altitude_m / h_target, -1.0, 1.0)
+                         : mission.criterion == OrbitCriterion::orbit ? -1.0 : 0.0;
+  return -1e6 * (s_a + s_e + s_p) * p;  // Eq. 6.3
+}
+
+double orbit_miss(const Mission& mission, const AscentResult& ascent) {
+  const double h_target = mission.target_altitude_m;
+  const double tolerance = mission.altitude_tolerance;
+  const auto& orbit = ascent.final_orbit;
+  const auto beyond = [&](double altitude_m) { return std::max(0.0, std::abs(altitude_m - h_target) / h_target - tolerance); };
+  double miss = 0;
+  if (mission.criterion == OrbitCriterion::thesis)
+    miss = beyond(ascent.final_altitude_m) + std::max(0.0, orbit.eccentricity - mission.max_eccentricity);  // REQ-TR-001..002
+  else if (!(orbit.eccentricity < 1))
+    miss = 2 + (std::isfinite(orbit.eccentricity) ? orbit.eccentricity : 1e6);
+  else
+    miss = beyond(orbit.periapsis_altitude_m) + beyond(orbit.apoapsis_altitude_m);
+  if (mission.target_inclination_rad)
+    miss += std::max(0.0, std::abs(orbit.inclination_rad - *mission.target_inclination_rad) - mission.inclination_tolerance_rad);  // REQ-TR-003
+  return miss;
 }
 
 LauncherProblem::LauncherProblem(const config::Document& doc, LauncherProblemSettings settings) {
@@ -105,19 +139,8 @@ Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
   }
   if (!ascent.orbit_reached) {
     out.fitness_case = FitnessCase::orbit_not_reached;
-    const double a_target = flight.settings.earth.radius_m + h_target;
-    const double s_a = std::min(2.0, std::abs(ascent.final_orbit.semi_major_axis_m / a_target));  // Eq. 6.4
-    const double s_e = 1.0 - ascent.final_orbit.eccentricity;                                      // Eq. 6.5
-    const double h = ascent.final_altitude_m;
-    const double p = h > 0.9 * h_target ? 16 : h > 0.8 * h_target ? 8 : h > 0.6 * h_target ? 4 : h > 0 ? 2 : 1;  // Eq. 6.6
-    if (piecewise) {
-      out.fitness = {{-1e6 * (s_a + s_e) * p}, 0};  // Eq. 6.3
-    } else {
-      double miss = std::max(0.0, std::abs(h - h_target) / h_target - 0.03) + std::max(0.0, ascent.final_orbit.eccentricity - flight.mission.max_eccentricity);
-      if (flight.mission.target_inclination_rad)
-        miss += std::max(0.0, std::abs(ascent.final_orbit.inclination_rad - *flight.mission.target_inclination_rad) - deg_to_rad(1.0));
-      out.fitness = {{objective}, std::max(miss, 1e-9)};
-    }
+    out.fitness = piecewise ? optim::Fitness{{orbit_not_reached_fitness(flight.mission, flight.settings.earth, ascent)}, 0}
+                            : optim::Fitness{{objective}, std::max(orbit_miss(flight.mission, ascent), 1e-9)};
     return out;
   }
   if (s.coupled_return && flight.plan.mode != ReuseMode::expendable) {

@@ -1,8 +1,11 @@
 // The ascent (thesis section 4.1): each stage burns its ascent propellant along its pitch program,
 // the first stage throttled between two altitudes, then coasts and separates; the fairing goes at its
-// jettison time; the top stage burns out into the final orbit.
+// jettison time; the top stage cuts off when its osculating orbit has the target's semi-major axis
+// (or burns out). The thrust stays in the inertial plane through the launch point and the launch
+// azimuth, pitched from the local horizontal.
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <optional>
 #include <utility>
@@ -85,8 +88,16 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
   s.r_m = earth_fixed_point_m(earth, mission.latitude_rad, 0.0, mission.site_altitude_m, 0.0);
   const LocalFrame f0 = local_frame(s.r_m);
   const double gamma0 = mission.initial_flight_path_angle_rad;
-  const Vec3 direction0 = std::cos(gamma0) * (std::cos(out.launch_azimuth_rad) * f0.north + std::sin(out.launch_azimuth_rad) * f0.east) +
-                          std::sin(gamma0) * f0.up;
+  const Vec3 azimuth0 = std::cos(out.launch_azimuth_rad) * f0.north + std::sin(out.launch_azimuth_rad) * f0.east;
+  const Vec3 direction0 = std::cos(gamma0) * azimuth0 + std::sin(gamma0) * f0.up;
+  // The guidance plane, fixed in inertial space: through the Earth's centre and the launch point at
+  // the inertial azimuth of the launch azimuth (the target's circular speed along the ground azimuth
+  // plus the Earth's surface speed, the convention of launch_azimuth_rad).
+  GuidancePlane plane;
+  plane.target_speed_mps = std::sqrt(earth.gravitational_parameter / (earth.radius_m + mission.target_altitude_m));
+  plane.gravitational_parameter = earth.gravitational_parameter;
+  const double inertial_azimuth = inertial_azimuth_rad(earth, mission.latitude_rad, out.launch_azimuth_rad, plane.target_speed_mps);
+  plane.normal = f0.up.cross(std::cos(inertial_azimuth) * f0.north + std::sin(inertial_azimuth) * f0.east).normalized();
   s.v_mps = earth_rotation_velocity_mps(earth, s.r_m) + mission.initial_speed_mps * direction0;
   s.mass_kg = vehicle.gtow_kg;
 
@@ -116,6 +127,9 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
     burn.attitude = Attitude::pitch_program;
     burn.start_time_s = burn_start_s;
     burn.heading_rad = out.launch_azimuth_rad;
+    burn.guidance = plane;
+    if (k + 1 == n && mission.cutoff == UpperStageCutoff::target_energy)
+      burn.cutoff_specific_energy_Jpkg = -earth.gravitational_parameter / (2 * (earth.radius_m + mission.target_altitude_m));
     burn.min_mass_kg = s.mass_kg - usable_kg;
     burn.limits = mission.ascent;
     const auto& points = k < mission.pitch_deg.size() ? mission.pitch_deg[k] : std::vector<double>{};
@@ -145,7 +159,7 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
       const auto stop = propagate(burn, ctx, s, record);
       if (const auto end = ends_flight(stop, burn.name)) return finish(end->first, end->second);
       if (stop.reason == StopReason::end_time) drop_fairing();
-      if (stop.reason == StopReason::propellant) break;
+      if (stop.reason == StopReason::propellant || stop.reason == StopReason::target_energy) break;
     }
 
     if (first) {
@@ -154,8 +168,19 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
       out.meco_altitude_m = geo.altitude_m;
       out.meco_downrange_m = great_circle_distance_m(earth, mission.latitude_rad, 0.0, geo.latitude_rad, geo.longitude_rad);
       out.meco_speed_mps = (s.v_mps - earth_rotation_velocity_mps(earth, s.r_m)).norm();
+      // Section 4.3's boundary constraint of a reusable ascent: a steep MECO, for the way back.
+      if (mission.meco_altitude_above_downrange && out.meco_downrange_m > out.meco_altitude_m) {
+        record.violations.push_back({"meco_downrange", burn.name, s.t_s, out.meco_altitude_m, out.meco_altitude_m});
+        if (settings.stop_at_first_violation)
+          return finish(FlightOutcome::orbit_not_reached, fmt::format("MECO downrange {:.1f} km beyond the MECO altitude {:.1f} km",
+                                                                      out.meco_downrange_m / 1e3, out.meco_altitude_m / 1e3));
+      }
     }
-    if (k + 1 == n) break;
+    if (k + 1 == n) {
+      out.cutoff_time_s = s.t_s;
+      out.propellant_left_kg = std::max(0.0, s.mass_kg - burn.min_mass_kg);
+      break;
+    }
 
     // Coast with the stage still attached, then separation.
     const double coast_end_s = s.t_s + stage.design.coast_time_s;
@@ -185,19 +210,50 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
   out.final_time_s = s.t_s;
   out.final_altitude_m = geo.altitude_m;
   out.final_orbit = osculating_elements(earth, s.r_m, s.v_mps);
-  // REQ-TR-001..003 (Table 2.2): within 3 % of the target altitude, eccentricity below the limit
-  // (0.1), within 1 deg of the target inclination when there is one.
-  const bool altitude_ok = std::abs(out.final_altitude_m - mission.target_altitude_m) <= 0.03 * mission.target_altitude_m;
-  const bool eccentricity_ok = out.final_orbit.eccentricity <= mission.max_eccentricity;
-  const bool inclination_ok =
-      !mission.target_inclination_rad || std::abs(out.final_orbit.inclination_rad - *mission.target_inclination_rad) <= deg_to_rad(1.0);
-  out.orbit_reached = altitude_ok && eccentricity_ok && inclination_ok;
-  std::string reason;
-  if (!altitude_ok) reason += fmt::format("final altitude {:.1f} km, target {:.1f} km +- 3 %; ", out.final_altitude_m / 1e3, mission.target_altitude_m / 1e3);
-  if (!eccentricity_ok) reason += fmt::format("eccentricity {:.4f} above {:.4f}; ", out.final_orbit.eccentricity, mission.max_eccentricity);
-  if (!inclination_ok) reason += "inclination more than 1 deg from the target; ";
-  return finish(out.orbit_reached ? FlightOutcome::orbit_reached : FlightOutcome::orbit_not_reached,
-                out.orbit_reached ? "the target orbit is reached" : reason.substr(0, reason.size() - 2));
+  const auto check = check_orbit(mission, out.final_altitude_m, out.final_orbit);
+  out.orbit_reached = check.reached;
+  return finish(check.reached ? FlightOutcome::orbit_reached : FlightOutcome::orbit_not_reached, check.reason);
+}
+
+OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit) {
+  const double target_m = mission.target_altitude_m;
+  const double tolerance_m = mission.altitude_tolerance * target_m;
+  const auto km = [](double m) { return m / 1e3; };
+  std::vector<std::string> misses;
+  if (mission.criterion == OrbitCriterion::thesis) {
+    // REQ-TR-001..002 as printed (Table 2.2): the altitude at cutoff and the eccentricity.
+    if (std::abs(final_altitude_m - target_m) > tolerance_m)
+      misses.push_back(fmt::format("final altitude {:.1f} km, target {:.1f} +- {:.1f} km", km(final_altitude_m), km(target_m), km(tolerance_m)));
+    if (!(orbit.eccentricity <= mission.max_eccentricity))
+      misses.push_back(fmt::format("eccentricity {:.4f} above {:.4f}", orbit.eccentricity, mission.max_eccentricity));
+  } else if (!(orbit.eccentricity < 1)) {
+    misses.push_back(fmt::format("escape trajectory (eccentricity {:.3f})", orbit.eccentricity));
+  } else {
+    // An orbit: both apsides at the target altitude within the tolerance (so the periapsis is
+    // above the atmosphere whenever the target is).
+    if (std::abs(orbit.periapsis_altitude_m - target_m) > tolerance_m)
+      misses.push_back(fmt::format("periapsis {:.1f} km, target {:.1f} +- {:.1f} km", km(orbit.periapsis_altitude_m), km(target_m), km(tolerance_m)));
+    if (std::abs(orbit.apoapsis_altitude_m - target_m) > tolerance_m)
+      misses.push_back(fmt::format("apoapsis {:.1f} km, target {:.1f} +- {:.1f} km", km(orbit.apoapsis_altitude_m), km(target_m), km(tolerance_m)));
+  }
+  if (mission.target_inclination_rad &&
+      !(std::abs(orbit.inclination_rad - *mission.target_inclination_rad) <= mission.inclination_tolerance_rad))  // REQ-TR-003
+    misses.push_back(fmt::format("inclination {:.2f} deg, target {:.2f} +- {:.2f} deg", rad_to_deg(orbit.inclination_rad),
+                                 rad_to_deg(*mission.target_inclination_rad), rad_to_deg(mission.inclination_tolerance_rad)));
+  if (misses.empty()) return {true, "the target orbit is reached"};
+  std::string reason = misses.front();
+  for (std::size_t i = 1; i < misses.size(); ++i) reason += "; " + misses[i];
+  return {false, reason};
+}
+
+double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps) {
+  const double surface_speed_mps = earth.rotation_rate_radps * earth.radius_m * std::cos(latitude_rad);
+  // The relative speed along the ground azimuth that, with the surface speed, makes orbital_speed_mps.
+  const double along_east = std::sin(ground_azimuth_rad), along_north = std::cos(ground_azimuth_rad);
+  // |u a + s e| = V  =>  u^2 + 2 u s a_e + s^2 - V^2 = 0
+  const double b = surface_speed_mps * along_east;
+  const double u = -b + std::sqrt(b * b - surface_speed_mps * surface_speed_mps + orbital_speed_mps * orbital_speed_mps);
+  return std::atan2(u * along_east + surface_speed_mps, u * along_north);
 }
 
 }  // namespace srlv

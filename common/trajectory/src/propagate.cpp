@@ -14,8 +14,8 @@ namespace srlv {
 namespace {
 
 // Events of a phase, in the order of the root functions.
-enum class RootKind { end_time, propellant, descending, ascending, vertical_speed, speed, ground, dynamic_pressure, axial_acceleration,
-                      angle_of_attack, heat_flux };
+enum class RootKind { end_time, propellant, descending, ascending, vertical_speed, orbital_energy, speed, ground, dynamic_pressure,
+                      axial_acceleration, angle_of_attack, heat_flux };
 
 struct Root {
   RootKind kind;
@@ -51,13 +51,19 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return std::isfinite(a.squaredNorm()) ? 0 : -1;  // a non-finite state stops the integration
 }
 
-double root_value(const Root& root, const Phase& p, const FlightConditions& c, double t, double m) {
+double specific_energy_Jpkg(const EarthModel& earth, const Vec3& r, const Vec3& v) {
+  return 0.5 * v.squaredNorm() - earth.gravitational_parameter / r.norm();
+}
+
+double root_value(const Root& root, const Phase& p, const PropagationContext& ctx, const FlightConditions& c, double t, const Vec3& r,
+                  const Vec3& v, double m) {
   switch (root.kind) {
     case RootKind::end_time: return t - p.end_time_s;
     case RootKind::propellant: return m - p.min_mass_kg;
     case RootKind::descending: return c.altitude_m - p.descending_through_m[root.index];
     case RootKind::ascending: return c.altitude_m - p.ascending_through_m[root.index];
     case RootKind::vertical_speed: return c.vertical_speed_mps;
+    case RootKind::orbital_energy: return specific_energy_Jpkg(ctx.earth, r, v) - p.cutoff_specific_energy_Jpkg;
     case RootKind::speed: return c.speed_mps - p.stop_below_speed_mps;
     case RootKind::ground: return c.altitude_m - p.ground_altitude_m;
     case RootKind::dynamic_pressure: return c.dynamic_pressure_Pa - p.limits.max_dynamic_pressure_Pa;
@@ -73,7 +79,7 @@ int roots_fn(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   const double* s = N_VGetArrayPointer(y);
   const Vec3 r(s[0], s[1], s[2]), v(s[3], s[4], s[5]);
   const auto c = flight_conditions(in.phase, in.context, t, r, v, s[6]);
-  for (std::size_t i = 0; i < in.roots.size(); ++i) g[i] = root_value(in.roots[i], in.phase, c, t, s[6]);
+  for (std::size_t i = 0; i < in.roots.size(); ++i) g[i] = root_value(in.roots[i], in.phase, in.context, c, t, r, v, s[6]);
   return 0;
 }
 
@@ -84,6 +90,7 @@ std::vector<Root> roots_of(const Phase& p) {
   for (std::size_t i = 0; i < p.descending_through_m.size(); ++i) roots.push_back({RootKind::descending, static_cast<int>(i), -1});
   for (std::size_t i = 0; i < p.ascending_through_m.size(); ++i) roots.push_back({RootKind::ascending, static_cast<int>(i), +1});
   if (p.stop_when_vertical_speed_rises_through_zero) roots.push_back({RootKind::vertical_speed, -1, +1});
+  if (std::isfinite(p.cutoff_specific_energy_Jpkg)) roots.push_back({RootKind::orbital_energy, -1, +1});
   if (p.stop_below_speed_mps > 0) roots.push_back({RootKind::speed, -1, -1});
   roots.push_back({RootKind::ground, -1, -1});
   if (p.limits.max_dynamic_pressure_Pa > 0) roots.push_back({RootKind::dynamic_pressure, -1, +1});
@@ -166,6 +173,24 @@ double PitchProgram::at(double t) const {
   return pitch_rad.back();
 }
 
+Vec3 guidance_heading(const GuidancePlane& plane, const Vec3& r, const Vec3& v, double thrust_accel_mps2) {
+  const Vec3 up = r.normalized();
+  const Vec3 along = plane.normal.cross(up).normalized();  // downrange in the plane
+  const Vec3 across = up.cross(along);                     // the plane's normal, made horizontal
+  if (!(thrust_accel_mps2 > 0)) return along;
+  // Out of the plane the vehicle is a harmonic oscillator (gravity pulls it back at mu / r^3). The
+  // acceleration that brings offset and velocity to zero together over the time to go, at least
+  // effort (the linear-quadratic terminal law: -6 z / t^2 - 4 z' / t), plus gravity's share, as a
+  // yaw of the thrust; the time to go is the in-plane speed still to gain at the present thrust.
+  const double to_gain_mps = std::max(plane.target_speed_mps - v.dot(along), 0.1 * plane.target_speed_mps);
+  const double time_to_go_s = std::max(to_gain_mps / thrust_accel_mps2, 20.0);
+  const double offset_m = r.dot(plane.normal), rate_mps = v.dot(plane.normal);
+  const double restoring_mps2 = plane.gravitational_parameter * offset_m * std::pow(r.norm(), -3);
+  const double command_mps2 = -6 * offset_m / (time_to_go_s * time_to_go_s) - 4 * rate_mps / time_to_go_s + restoring_mps2;
+  const double sin_yaw = std::clamp(command_mps2 / thrust_accel_mps2, -0.5, 0.5);  // at most 30 deg of yaw
+  return std::sqrt(1 - sin_yaw * sin_yaw) * along + sin_yaw * across;
+}
+
 FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx, double t, const Vec3& r, const Vec3& v, double m) {
   FlightConditions c;
   const double rn = r.norm();
@@ -181,11 +206,19 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   const bool moving = c.speed_mps > 1e-3;
   const Vec3 wind_axis = moving ? Vec3(c.v_rel_mps / c.speed_mps) : f.up;
 
+  if (p.engines > 0 && m > p.min_mass_kg) {
+    const auto& e = *p.engine;
+    // Throttling scales the chamber pressure, so the momentum and exit-pressure thrust and the mass
+    // flow; the ambient term stays (Eq. 3.10).
+    const double per_engine = p.throttle * e.thrust_vac_N - e.correction * e.exit_area_m2 * c.air.pressure_Pa;
+    c.thrust_N = p.engines * std::max(0.0, per_engine);
+    c.mass_flow_kgps = p.throttle * p.engines * e.mass_flow_kgps;
+  }
+
   switch (p.attitude) {
     case Attitude::pitch_program: {
-      const double heading = moving ? heading_of(f, c.v_rel_mps) : p.heading_rad;
       const double pitch = p.pitch.at(t - p.start_time_s);
-      c.body_axis = std::cos(pitch) * horizontal(f, heading) + std::sin(pitch) * f.up;
+      c.body_axis = std::cos(pitch) * guidance_heading(p.guidance, r, v, m > 0 ? c.thrust_N / m : 0.0) + std::sin(pitch) * f.up;
       break;
     }
     case Attitude::fixed:
@@ -201,14 +234,6 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   }
   c.angle_of_attack_rad = moving ? std::acos(std::clamp(c.body_axis.dot(wind_axis), -1.0, 1.0)) : 0.0;
 
-  if (p.engines > 0 && m > p.min_mass_kg) {
-    const auto& e = *p.engine;
-    // Throttling scales the chamber pressure, so the momentum and exit-pressure thrust and the mass
-    // flow; the ambient term stays (Eq. 3.10).
-    const double per_engine = p.throttle * e.thrust_vac_N - e.correction * e.exit_area_m2 * c.air.pressure_Pa;
-    c.thrust_N = p.engines * std::max(0.0, per_engine);
-    c.mass_flow_kgps = p.throttle * p.engines * e.mass_flow_kgps;
-  }
 
   if (moving && c.dynamic_pressure_Pa > 0) {
     const double s_ref = kPi * p.body.diameter_m * p.body.diameter_m / 4;
@@ -283,7 +308,8 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
   {
     const auto c = observe(state.t_s);
     for (const auto& root : in.roots)
-      if (is_constraint(root.kind) && root_value(root, phase, c, state.t_s, y[6]) > 0) record_violation(record, phase, root.kind, state.t_s, c.altitude_m);
+      if (is_constraint(root.kind) && root_value(root, phase, ctx, c, state.t_s, state.r_m, state.v_mps, y[6]) > 0)
+        record_violation(record, phase, root.kind, state.t_s, c.altitude_m);
   }
 
   PhaseStop stop;
@@ -318,6 +344,7 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
         case RootKind::descending: stop = {StopReason::descending_altitude, root.index, ""}, terminal = true; break;
         case RootKind::ascending: stop = {StopReason::ascending_altitude, root.index, ""}, terminal = true; break;
         case RootKind::vertical_speed: stop = {StopReason::vertical_speed_zero, -1, ""}, terminal = true; break;
+        case RootKind::orbital_energy: stop = {StopReason::target_energy, -1, ""}, terminal = true; break;
         case RootKind::speed: stop = {StopReason::speed_below, -1, ""}, terminal = true; break;
         case RootKind::ground: stop = {StopReason::ground, -1, ""}, terminal = true; break;
         default:

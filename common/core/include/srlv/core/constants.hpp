@@ -19,5 +19,6 @@ inline constexpr double kPascalPerBar = 1.0e5;
 
 constexpr double bar_to_Pa(double bar) { return bar * kPascalPerBar; }
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 }  // namespace srlv

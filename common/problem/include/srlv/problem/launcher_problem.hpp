@@ -6,9 +6,10 @@
 // Fitness, piecewise (Eq. 6.1-6.7, the default), minimised:
 //   1 infeasible vehicle:                       f = 1e6
 //   2 a path constraint violated at h:          f = -1e3 h / h_target
-//   3 propellant spent before the target orbit: f = -1e6 (s_a + s_e) p, s_a = |a / a_target|
+//   3 propellant spent before the target orbit: f = -1e6 (s_a + s_e [+ s_p]) p, s_a = |a / a_target|
 //     (capped at 2), s_e = 1 - e (a circular target), p = 16, 8, 4, 2 for a final altitude above
-//     0.9, 0.8, 0.6, 0 of the target (the highest that holds, DESIGN.md errata), else 1
+//     0.9, 0.8, 0.6, 0 of the target (the highest that holds, DESIGN.md errata), else 1; with the
+//     ORBIT criterion (the default) s_p = h_periapsis / h_target in [-1, 1], -1 off an ellipse
 //   4 the target orbit reached:                 f = -1e10 + 10 C (C: price per flight, k of the
 //     config's currency) or -1e10 + 1e4 GTOW (kg)
 // In the coupled mode (the thesis's recommendation 10.1) the design vector also holds the return's
@@ -69,6 +70,14 @@ class LauncherProblem {
 };
 
 LauncherProblemSettings launcher_settings_of(const config::Document& doc);
+
+// Case 3 of the piecewise fitness (Eq. 6.3-6.6; with the ORBIT criterion a periapsis score s_p =
+// h_p / h_target in [-1, 1] joins s_a + s_e, so the search is pulled toward real orbits).
+double orbit_not_reached_fitness(const Mission& mission, const EarthModel& earth, const AscentResult& ascent);
+
+// The constrained formulation's violation for an orbit not reached: relative misses beyond the
+// tolerances of the mission's criterion (0 when the orbit is reached).
+double orbit_miss(const Mission& mission, const AscentResult& ascent);
 
 // The case (1-4) a fitness stands for, from its value alone (for the records).
 int launcher_case_of(const optim::Fitness& f, const LauncherProblemSettings& settings);

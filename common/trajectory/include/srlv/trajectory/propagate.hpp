@@ -21,7 +21,7 @@
 namespace srlv {
 
 enum class Attitude {
-  pitch_program,  // pitch from the local horizontal on a schedule, in the relative velocity's vertical plane
+  pitch_program,  // pitch from the local horizontal on a schedule, in the inertial guidance plane
   fixed,          // fixed pitch and heading in the local frame (boostback)
   retrograde,     // thrust against the relative velocity: base-first flight
   landing,        // against the relative velocity while falling, straight up once the fall is stopped
@@ -34,6 +34,22 @@ struct PitchProgram {
   double at(double t_s) const;    // linear between points, held beyond them
 };
 
+// The ascent's lateral guidance: the target orbit plane, through the Earth's centre and the launch
+// point at the inertial launch azimuth (the ground azimuth with the Earth's surface speed added),
+// and the circular speed of the target. The body axis is pitched from the local horizontal toward
+// the plane, yawed out of it just enough to bring the out-of-plane offset and velocity (the Earth's
+// surface speed across the plane at lift-off) to zero by the end of the burn. Without the yaw the
+// orbit ends up to 0.6 deg off the plane: gravity turns the out-of-plane motion over the ascent.
+struct GuidancePlane {
+  Vec3 normal = Vec3::UnitZ();    // inertial, unit
+  double target_speed_mps = 7800;
+  double gravitational_parameter = EarthModel{}.gravitational_parameter;  // m^3/s^2
+};
+
+// The horizontal unit direction the pitch program tilts toward at inertial state (r, v) with a
+// thrust acceleration of thrust_accel_mps2.
+Vec3 guidance_heading(const GuidancePlane& plane, const Vec3& r_m, const Vec3& v_mps, double thrust_accel_mps2);
+
 struct Phase {
   std::string name;
   int engines = 0;                // burning engines (0: coast)
@@ -43,7 +59,8 @@ struct Phase {
   PitchProgram pitch;
   double start_time_s = 0;
   double fixed_pitch_rad = 0;
-  double heading_rad = 0;         // fixed attitude's heading, and the heading while the relative speed is ~0
+  double heading_rad = 0;         // fixed attitude's heading
+  GuidancePlane guidance;         // pitch program: the plane it flies into
   SlenderBody body;
   double end_time_s = std::numeric_limits<double>::infinity();
   double min_mass_kg = 0;         // the propellant of this phase is spent
@@ -51,6 +68,9 @@ struct Phase {
   std::vector<double> ascending_through_m;   // and upward
   bool stop_when_vertical_speed_rises_through_zero = false;
   double stop_below_speed_mps = 0;  // terminal when the relative speed falls through this (0: none)
+  // Terminal when the specific orbital energy v^2/2 - mu/r rises through this value (top-stage
+  // cutoff at the target semi-major axis); NaN: no such event.
+  double cutoff_specific_energy_Jpkg = std::numeric_limits<double>::quiet_NaN();
   double ground_altitude_m = 0;   // terminal when reached going down
   PathLimits limits;
   bool heat_flux_constrained = false;
@@ -82,8 +102,8 @@ struct PropagationContext {
   double site_longitude_rad = 0;
 };
 
-enum class StopReason { end_time, propellant, descending_altitude, ascending_altitude, vertical_speed_zero, speed_below, ground, violation,
-                        failure, non_finite };
+enum class StopReason { end_time, propellant, descending_altitude, ascending_altitude, vertical_speed_zero, target_energy, speed_below, ground,
+                        violation, failure, non_finite };
 
 struct PhaseStop {
   StopReason reason = StopReason::failure;

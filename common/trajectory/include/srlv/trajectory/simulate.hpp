@@ -36,6 +36,18 @@ struct PathLimits {
 inline PathLimits ascent_limits() { return {90e3, 10.0, 30.0 * 3.14159265358979323846 / 180.0, 1135.0}; }
 inline PathLimits descent_limits() { return {200e3, 20.0, 0.0, 0.0}; }
 
+// When the target orbit counts as reached (README, "Conventions where the thesis is wrong").
+enum class OrbitCriterion {
+  orbit,   // e < 1; periapsis and apoapsis altitudes within the tolerance of the target; inclination within its tolerance
+  thesis,  // REQ-TR-001..003 as printed: final altitude within the tolerance, e below max_eccentricity (accepts a suborbital arc)
+};
+
+// How the top stage ends its burn.
+enum class UpperStageCutoff {
+  target_energy,  // when the osculating semi-major axis reaches Earth radius + target altitude (section 4.1)
+  burnout,        // at the end of its usable propellant
+};
+
 struct Mission {
   double latitude_rad = 0;
   double longitude_rad = 0;
@@ -47,7 +59,13 @@ struct Mission {
   AscentThrottle throttle{0.8, 3000, 15000};      // section 4.4: 80 % from 3 to 15 km
   double target_altitude_m = 0;
   std::optional<double> target_inclination_rad;
-  double max_eccentricity = 0.1;
+  double max_eccentricity = 0.1;              // THESIS criterion, REQ-TR-002
+  OrbitCriterion criterion = OrbitCriterion::orbit;
+  double altitude_tolerance = 0.03;           // fraction of the target altitude, REQ-TR-001
+  double inclination_tolerance_rad = 1.0 * 3.14159265358979323846 / 180.0;  // REQ-TR-003
+  UpperStageCutoff cutoff = UpperStageCutoff::target_energy;
+  // Section 4.3: for reusable vehicles the MECO altitude must exceed the MECO downrange distance.
+  bool meco_altitude_above_downrange = false;
   // Pitch points of each stage, degrees from the local horizontal, spread over the stage's burn at
   // 0, 5, 20, 60, 100 % (first stage) and 0, 50, 100 % (upper stages), or evenly for other counts.
   std::vector<std::vector<double>> pitch_deg;
@@ -142,8 +160,10 @@ struct AscentResult {
   double max_axial_acceleration_g = 0;
   double final_time_s = 0, final_altitude_m = 0;
   OrbitalElements final_orbit;
-  double launch_azimuth_rad = 0;
-  bool orbit_reached = false;
+  double launch_azimuth_rad = 0;              // ground-relative heading at lift-off, clockwise from north
+  double cutoff_time_s = 0;                   // the top stage's engine cutoff
+  double propellant_left_kg = 0;              // the top stage's usable propellant left at cutoff
+  bool orbit_reached = false;                 // by the mission's criterion
   std::vector<Violation> violations;      // the first of each kind, in time order
   std::optional<StateAt> first_stage_separation;  // the first stage after its coast, for the return
   double first_stage_separation_mass_kg = 0;
@@ -189,6 +209,18 @@ struct FlightResult {
   AscentResult ascent;
   std::optional<DescentResult> descent;  // reusable vehicles
 };
+
+// The mission's orbit test on a final state: reached, or why not.
+struct OrbitCheck {
+  bool reached = false;
+  std::string reason;
+};
+OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit);
+
+// The inertial launch azimuth (clockwise from north) of a ground-relative azimuth, for a vehicle
+// that ends at orbital_speed_mps: the Earth's surface speed at the latitude is added to a relative
+// velocity along the ground azimuth (the inverse of launch_azimuth_rad of environment/earth.hpp).
+double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps);
 
 AscentResult simulate_ascent(const Vehicle& vehicle, const Mission& mission, const FlightSettings& settings);
 
