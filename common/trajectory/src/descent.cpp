@@ -187,8 +187,8 @@ bool fly_to(const ReturnContext& rc, Progress& p, double landing_start_altitude_
         if (stop.reason == StopReason::propellant) p.dry = true, p.dry_altitude_m = altitude_m(rc, p.s);
         if (stop.reason == StopReason::vertical_speed_zero)
           finish(p, ReturnEnd::reentry_burn_stopped,
-                 fmt::format("the re-entry burn stopped the fall at {:.2f} km, above its end at {:.2f} km, with {:.0f} m/s left: "
-                             "infeasible (the stage would climb)",
+                 fmt::format("the re-entry burn stopped the fall at {:.2f} km, above its end at {:.2f} km, "
+                             "with {:.0f} m/s of relative speed left: infeasible (the stage would climb)",
                              p.out.reentry_end_altitude_m / 1e3, plan.reentry_end_altitude_m / 1e3, p.out.reentry_end_speed_mps));
         break;
       }
@@ -358,7 +358,7 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
     }
     d.rhs_evaluations = rhs;
     d.landing_burn_trials = trials;
-    if (d.flown && !d.landed)
+    if (d.flown && !d.landed && d.landing_burn_flown)
       d.reason += fmt::format(" (no landing-burn start in [{:.3f}, {:.3f}] km lands the stage within the requirements: the nearest miss)",
                               lo_m / 1e3, hi_m / 1e3);
     return d;
