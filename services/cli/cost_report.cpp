@@ -32,9 +32,22 @@ nlohmann::json cost_json(const PricedDesign& p) {
                      {"development", money(i.development.value)},
                      {"manufacturing", money(i.manufacturing.value)}});
   const auto& o = c.operations;
+  const auto& other = p.other_convention_cost;
+  nlohmann::json differences = nlohmann::json::array();
+  for (const auto& d : convention_differences())
+    differences.push_back({{"switch", d.name}, {"thesis", d.thesis}, {"corrected", d.corrected}});
   nlohmann::json out = {
       {"currency", m.currency()},
       {"year", m.year()},
+      {"convention", convention_name(c.convention)},
+      {"other_convention",
+       {{"convention", convention_name(other.convention)},
+        {"development", money(other.development.value)},
+        {"manufacturing", money(other.manufacturing.value)},
+        {"operations", money(other.operations.total())},
+        {"refurbishment", money(other.refurbishment)},
+        {"price_per_flight", money(other.price_per_flight)}}},
+      {"convention_differences", differences},
       {"unit", m.unit()},
       {"tfu", money(c.tfu.value)},
       {"development", money(c.development.value)},
@@ -74,7 +87,8 @@ std::string cost_text(const PricedDesign& p) {
   const auto& m = p.money;
   const auto& c = p.cost;
   const auto money = [&](double keur) { return fixed(m.from_keur2015(keur), 0); };
-  std::string out = fmt::format("All costs in {} (the model's own unit: k EUR of 2015).\n\n", m.unit());
+  std::string out = fmt::format("All costs in {} (the model's own unit: k EUR of 2015), priced with the {} cost convention.\n\n", m.unit(),
+                                convention_name(c.convention));
 
   TextTable items({"element", "stage", "units", "unit mass [kg]", "TFU", "development", "manufacturing/flight"});
   for (const auto& i : c.items)
@@ -114,7 +128,21 @@ std::string cost_text(const PricedDesign& p) {
     flight.add_row({"expendable twin: price per flight", money(e.price_per_flight)});
     flight.add_row({"price change from reuse [%]", fmt::format("{:+.1f}", 100.0 * (c.price_per_flight / e.price_per_flight - 1.0))});
   }
-  out += flight.render();
+  out += flight.render() + "\n";
+
+  // The other convention beside this one, and the switches by which they differ.
+  const auto& other = p.other_convention_cost;
+  const std::string here(convention_name(c.convention)), there(convention_name(other.convention));
+  TextTable conventions({"per flight", here, there});
+  conventions.add_row({"development, amortised", money(c.development_amortized), money(other.development_amortized)});
+  conventions.add_row({"manufacturing", money(c.manufacturing.value), money(other.manufacturing.value)});
+  conventions.add_row({"operations", money(o.total()), money(other.operations.total())});
+  conventions.add_row({"refurbishment", money(c.refurbishment), money(other.refurbishment)});
+  conventions.add_row({"price per flight", money(c.price_per_flight), money(other.price_per_flight)});
+  out += conventions.render() + "\n";
+  TextTable differences({"switch", "THESIS", "CORRECTED"});
+  for (const auto& d : convention_differences()) differences.add_row({std::string(d.name), std::string(d.thesis), std::string(d.corrected)});
+  out += differences.render();
   return out;
 }
 

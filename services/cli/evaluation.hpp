@@ -20,6 +20,8 @@ struct PricedDesign {
   MoneyConverter money;
   // For a reusable design, its expendable twin priced with the same parameters (Figure 7.10).
   std::optional<CostBreakdown> expendable_twin_cost;
+  // The same vehicle priced under the other cost convention (THESIS for CORRECTED and back).
+  CostBreakdown other_convention_cost;
 };
 
 // Reads FILE, builds and prices the design. Bad input throws ConfigError (exit 2); a design the

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <set>
+#include <string>
 
 #include "srlv/core/error.hpp"
 #include "srlv/cost/cost_model.hpp"
@@ -94,8 +97,97 @@ TEST_F(CostModel, EveryElementIsPriced) {
   const auto c = price_vehicle(expendable, CostParameters{}, cers, catalog);
   double mass_in_items = 0;
   for (const auto& i : c.items) mass_in_items += i.item.units * i.item.unit_mass_kg;
-  // Every inert kilogram of the stages, the fairing and the adapter is in some priced element.
-  EXPECT_TRUE(within_relative(mass_in_items, expendable.inert_mass_kg(), 1e-9));
+  double correction_kg = 0;
+  for (const auto& s : expendable.stages) correction_kg += s.masses[Element::inert_mass_correction];
+  // The default correction allocation (UNPRICED) adds mass that no CER prices (issue 9, item 2):
+  // 0.31862 of the modelled liquid-stage elements.
+  EXPECT_GT(correction_kg, 0.2 * expendable.inert_mass_kg());
+  // Every other inert kilogram of the stages, the fairing and the adapter is in some priced element.
+  EXPECT_TRUE(within_relative(mass_in_items + correction_kg, expendable.inert_mass_kg(), 1e-9));
+}
+
+// Issue 9: the conventions differ only where the README says; each switch moves only its item.
+TEST_F(CostModel, EachConventionSwitchMovesOnlyItsItem) {
+  CostParameters base;
+  base.first_stage_reuses = 4;
+  const Vehicle v = with_mode(ReuseMode::rtls);
+  const auto figures = [&](const CostParameters& p) {
+    const auto c = price_vehicle(v, p, cers, catalog);
+    return std::map<std::string, double>{
+        {"tfu", c.tfu.value},
+        {"tfu stage 1", c.stages[0].tfu.value},
+        {"development", c.development.value},
+        {"manufacturing", c.manufacturing.value},
+        {"manufacturing stage 2", c.stages[1].manufacturing.value},
+        {"refurbishment", c.refurbishment},
+        {"ground", c.operations.ground},
+        {"flight and mission", c.operations.flight_and_mission},
+        {"indirect", c.operations.indirect},
+        {"fees", c.operations.fees_and_insurance}};
+  };
+  const auto corrected = figures(base);
+  ASSERT_EQ(base.switches().reused_stage_divided_twice, false);  // CORRECTED: all off
+  struct Case {
+    const char* name;
+    bool ConventionSwitches::*flag;
+    std::set<std::string> moves;
+  };
+  const std::vector<Case> cases = {
+      // Avionics, power, adapter, fairing and equipment bay go to stage 1 and, reused with it, are
+      // amortised over its flights (and, with its own refurbishment, refurbished).
+      {"vehicle_items_with_first_stage", &ConventionSwitches::vehicle_items_with_first_stage,
+       {"tfu stage 1", "manufacturing", "manufacturing stage 2", "refurbishment"}},
+      {"reused_stage_divided_twice", &ConventionSwitches::reused_stage_divided_twice, {"manufacturing"}},
+      {"refurbishment_of_last_unit", &ConventionSwitches::refurbishment_of_last_unit, {"refurbishment"}},
+      {"f0_of_two_stages", &ConventionSwitches::f0_of_two_stages, {}},  // two stages: 1.04^2 either way
+      {"vehicle_complexity_not_per_stage", &ConventionSwitches::vehicle_complexity_not_per_stage, {"flight and mission"}},
+      {"operations_not_converted", &ConventionSwitches::operations_not_converted, {"ground", "flight and mission", "indirect", "fees"}},
+  };
+  for (const auto& k : cases) {
+    CostParameters p = base;
+    ConventionSwitches sw;
+    sw.*k.flag = true;
+    p.switches_override = sw;
+    const auto flipped = figures(p);
+    for (const auto& [name, value] : corrected) {
+      if (k.moves.contains(name)) {
+        EXPECT_NE(flipped.at(name), value) << k.name << " should move " << name;
+      } else {
+        EXPECT_EQ(flipped.at(name), value) << k.name << " moved " << name;
+      }
+    }
+  }
+  // Every switch on is the THESIS convention.
+  CostParameters thesis = base;
+  thesis.convention = CostConvention::thesis;
+  const auto all = thesis.switches();
+  for (const auto& k : cases) EXPECT_TRUE(all.*k.flag) << k.name;
+}
+
+TEST_F(CostModel, ThesisDividesTheReusedStageTwice) {
+  // Table 5.11: the thesis's reusable stage-1 manufacturing is its cost over the units built divided
+  // by the flights per stage twice; CORRECTED divides once. Stage-1 elements of one unit only.
+  CostParameters p;
+  p.first_stage_reuses = 4;
+  const Vehicle v = with_mode(ReuseMode::rtls);
+  const auto corrected = price_vehicle(v, p, cers, catalog);
+  p.convention = CostConvention::thesis;
+  const auto thesis = price_vehicle(v, p, cers, catalog);
+  for (std::size_t i = 0; i < corrected.items.size(); ++i)
+    if (corrected.items[i].item.name == "oxidizer_tank" && corrected.items[i].item.stage == 0) {
+      EXPECT_TRUE(within_relative(thesis.items[i].manufacturing.value, corrected.items[i].manufacturing.value / 4, 1e-12));
+    }
+  // The fairing: CORRECTED builds one every flight (on the top stage); THESIS amortises it with stage 1.
+  for (const auto& i : corrected.items) {
+    if (i.item.name == "payload_fairing") {
+      EXPECT_EQ(i.item.stage, 1U);
+    }
+  }
+  for (const auto& i : thesis.items) {
+    if (i.item.name == "payload_fairing") {
+      EXPECT_EQ(i.item.stage, 0U);
+    }
+  }
 }
 
 TEST_F(CostModel, ParametersOutOfRangeAreRefused) {

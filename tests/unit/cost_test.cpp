@@ -63,22 +63,26 @@ TEST(Cers, Table5_3HandCalculations) {
 }
 
 TEST(Development, OneUnitTestVector) {
-  // TFU 1000 k EUR, #HW 1: FM1 947.5, ENG 2842.5, MAIT 3884.75, MP/A 353.18, C_dev 6864.2.
+  // The notes' vector (TFU 1000 k EUR, #HW 1: FM1 947.5, ENG 2842.5, MAIT 3884.75, MP/A 353.18,
+  // C_dev 6864.2) reads Eq. C.1 as FM1 = TFU (1 - M/PA). Issue 9's reading, FM1 = TFU with M&PA on
+  // top (what the thesis's chapter-7 development figures imply), divides each by 0.9475:
+  // FM1 1000, ENG 3000, MAIT 4100, MP/A 0.0525 * 7100 = 372.75, C_dev 0.969466 * 7472.75 = 7244.6.
   const auto p = unit_factors();
   const auto d = element_development(1000, 1, p);
-  EXPECT_NEAR(d.fm1, 947.5, 1e-9);
-  EXPECT_NEAR(d.eng, 2842.5, 1e-9);
-  EXPECT_NEAR(d.mait, 3884.75, 1e-9);
-  EXPECT_NEAR(d.mpa, 353.18, 0.005);
-  EXPECT_NEAR(p.profit_retention_factor * (d.without_mpa() + d.mpa), 6864.2, 0.05);
+  EXPECT_NEAR(d.fm1, 1000, 1e-9);
+  EXPECT_NEAR(d.eng, 3000, 1e-9);
+  EXPECT_NEAR(d.mait, 4100, 1e-9);
+  EXPECT_NEAR(d.mpa, 372.75, 1e-9);
+  EXPECT_NEAR(p.profit_retention_factor * (d.without_mpa() + d.mpa), 6864.2 / 0.9475, 0.06);
 }
 
 TEST(Development, NineUnitTestVector) {
-  // #HW 9, L_d the mean learning over the nine units: MAIT 9844.33, C_dev 12 945.2.
+  // #HW 9, L_d the mean learning over the nine units: the notes' MAIT 9844.33 and C_dev 12 945.2,
+  // divided by 0.9475 as above.
   const auto p = unit_factors();
   const auto d = element_development(1000, 9, p);
-  EXPECT_NEAR(d.mait, 9844.33, 0.01);
-  EXPECT_NEAR(p.profit_retention_factor * (d.without_mpa() + d.mpa), 12945.2, 0.05);
+  EXPECT_NEAR(d.mait, 9844.33 / 0.9475, 0.02);
+  EXPECT_NEAR(p.profit_retention_factor * (d.without_mpa() + d.mpa), 12945.2 / 0.9475, 0.06);
 }
 
 TEST(Development, TransCostFactors) {

@@ -82,10 +82,16 @@ TEST_F(VehicleAssembly, SolidUpperStageBuilds) {
   const auto& s = v.value().stages[1];
   EXPECT_GT(s.masses[Element::motor_case], 0);
   EXPECT_GT(s.masses[Element::thrust_vector_control], 0);
-  // Table 3.7: van Kesteren's correction 1.3 over the motor's modelled elements; its addition is the harness.
+  // Table 3.7: van Kesteren's correction 1.3 over the motor's modelled elements; by default its
+  // addition is counted but not priced (CorrectionAllocation::unpriced), with EQUIPMENT it is the harness.
   const double modelled = s.masses.sum_kg({Element::motor_case, Element::case_insulation, Element::nozzle,
                                            Element::igniter, Element::thrust_vector_control, Element::interstage});
-  EXPECT_TRUE(within_relative(s.masses[Element::stage_harness], 0.3 * modelled, 1e-12));
+  EXPECT_TRUE(within_relative(s.masses[Element::inert_mass_correction], 0.3 * modelled, 1e-12));
+  EXPECT_EQ(s.masses[Element::stage_harness], 0);
+  auto equipment = constants;
+  equipment.correction_allocation = CorrectionAllocation::equipment;
+  const auto& se = build_vehicle(design, catalog, equipment).value().stages[1];
+  EXPECT_TRUE(within_relative(se.masses[Element::stage_harness], 0.3 * modelled, 1e-12));
 }
 
 TEST_F(VehicleAssembly, DesignsThatCannotBeBuiltAreInfeasibleWithAReason) {

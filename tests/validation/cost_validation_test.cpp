@@ -1,6 +1,8 @@
 // The cost model against the thesis's Falcon 9 FT cases (section 5.2, Tables 5.10 and 5.11; values
 // in data/validation, transcribed from the thesis), under Table 5.11's assumptions: 100 units, 20
-// launches a year, 4 flights per returned first stage.
+// launches a year, 4 flights per returned first stage; and against its section 7.1 designs (issue 9's
+// calibration data, data/validation/section_7_1_calibration.csv). THESIS reproduces the published
+// arithmetic; CORRECTED removes its slips (README, "The cost conventions").
 #include <gtest/gtest.h>
 
 #include "srlv/cost/money.hpp"
@@ -11,6 +13,11 @@ namespace srlv::validation {
 namespace {
 
 using test::within_relative;
+
+// The order of falcon9_cost_tables.
+constexpr std::size_t kThesisBreakdown = 0, kThesisPrices = 1, kCorrectedBreakdown = 2, kCorrectedPrices = 3, kThesisCalibration = 4,
+                      kCorrectedCalibration = 5;
+constexpr std::size_t kTfu = 0, kDevelopment = 1, kManufacturing = 2;
 
 class CostValidation : public ::testing::Test {
  protected:
@@ -23,39 +30,59 @@ class CostValidation : public ::testing::Test {
       if (r.case_name == name) return r;
     throw std::runtime_error("no row " + name);
   }
+  bool within(std::size_t table, std::size_t figure, const std::string& name, double tolerance) const {
+    return within_relative(row(table, figure, name).ours, row(table, figure, name).thesis, tolerance);
+  }
 };
 
-TEST_F(CostValidation, VehicleFlightUnitAndDevelopmentCostTable5_11) {
-  // Issue: within 15 % of the thesis's model values (ours: TFU -4 %, development -6 % / +2 %).
-  for (const char* c : {"expendable, vehicle", "reusable, vehicle"}) {
-    EXPECT_TRUE(within_relative(row(0, 0, c).ours, row(0, 0, c).thesis, 0.15)) << "TFU, " << c;
-    EXPECT_TRUE(within_relative(row(0, 1, c).ours, row(0, 1, c).thesis, 0.15)) << "development, " << c;
-  }
-  EXPECT_TRUE(within_relative(row(0, 1, "expendable, m&pa").ours, row(0, 1, "expendable, m&pa").thesis, 0.15));
-  EXPECT_TRUE(within_relative(row(0, 1, "reusable, m&pa").ours, row(0, 1, "reusable, m&pa").thesis, 0.15));
-}
-
-TEST_F(CostValidation, ExpendableManufacturingTable5_11) {
-  EXPECT_TRUE(within_relative(row(0, 2, "expendable, vehicle").ours, row(0, 2, "expendable, vehicle").thesis, 0.15));
-  EXPECT_TRUE(within_relative(row(0, 2, "expendable, m&pa").ours, row(0, 2, "expendable, m&pa").thesis, 0.15));
-}
-
-TEST_F(CostValidation, FirstStageFlightUnitCost) {
-  // Stage 1 carries most of the vehicle (the thesis's 130 773 of 147 844 k EUR); ours within 20 %
-  // (see the table's note on how the stages split the rest).
-  EXPECT_TRUE(within_relative(row(0, 0, "expendable, stage 1").ours, row(0, 0, "expendable, stage 1").thesis, 0.20));
+TEST_F(CostValidation, ThesisTable5_11WithinFivePercent) {
+  // Issue 9: THESIS within 5 % of Tables 5.10-5.11 (ours: TFU -3.7 % / -4.5 %, development -0.7 %,
+  // manufacturing +3.5 %, the reusable stage 1's doubly divided manufacturing -1.9 %).
+  for (const char* c : {"expendable, vehicle", "reusable, vehicle"}) EXPECT_TRUE(within(kThesisBreakdown, kTfu, c, 0.05)) << c;
+  EXPECT_TRUE(within(kThesisBreakdown, kTfu, "expendable, stage 1", 0.10));  // -6.6 %: stage 2 carries 3 300 k EUR too much
+  EXPECT_TRUE(within(kThesisBreakdown, kDevelopment, "expendable, vehicle", 0.05));
+  EXPECT_TRUE(within(kThesisBreakdown, kDevelopment, "expendable, m&pa", 0.05));
+  EXPECT_TRUE(within(kThesisBreakdown, kDevelopment, "expendable, stage 1", 0.05));
+  EXPECT_TRUE(within(kThesisBreakdown, kManufacturing, "expendable, vehicle", 0.05));
+  EXPECT_TRUE(within(kThesisBreakdown, kManufacturing, "expendable, stage 1", 0.05));
+  EXPECT_TRUE(within(kThesisBreakdown, kManufacturing, "reusable, stage 1", 0.05));
+  // Not within 5 % (README): the stage split of the TFU (stage 2 +19 %), the reusable development (+7 %, f1 1.2 against the thesis's implied
+  // ~1.12) and the stage-2 manufacturing (+50 %; the thesis's stage 2 learns more than a one-unit
+  // element over 100 units can). Held to 10 % and 60 % so that a regression shows.
+  EXPECT_TRUE(within(kThesisBreakdown, kDevelopment, "reusable, vehicle", 0.10));
+  EXPECT_TRUE(within(kThesisBreakdown, kManufacturing, "expendable, stage 2", 0.60));
 }
 
 TEST_F(CostValidation, Section5_2Figures) {
-  // Development 292.8 M$ (2010), price 54.8 M$ (2015) expendable: within 15 %.
-  EXPECT_TRUE(within_relative(row(1, 0, "Falcon 9 FT").ours, 292.8, 0.15));
-  EXPECT_TRUE(within_relative(row(1, 2, "Falcon 9 FT").ours, 54.8, 0.15));
-  // The reusable price drop: the thesis's 35.9 % rests on its double division of the reusable stage's
-  // manufacturing (the table's note); ours, with the division once, is checked against the
-  // ~30 % that SpaceX stated (Shotwell, cited in section 5.2) to within 10 points.
-  const auto& drop = row(1, 4, "Falcon 9 FT");
-  EXPECT_NEAR(drop.ours, 30.0, 10.0);
-  EXPECT_GT(drop.ours, 0.0);
+  // Development 292.8 M$ (2010) and the expendable price 54.8 M$ (2015): THESIS within 5 %.
+  EXPECT_TRUE(within_relative(row(kThesisPrices, 0, "Falcon 9 FT").ours, 292.8, 0.05));
+  EXPECT_TRUE(within_relative(row(kThesisPrices, 2, "Falcon 9 FT").ours, 54.8, 0.05));
+  // The reusable price drop: CORRECTED, dividing once and building a fairing every flight, is held to
+  // the ~30 % that SpaceX stated (Shotwell, cited in section 5.2) to within 10 points; THESIS, dividing
+  // twice, drops more than the thesis's 35.9 %.
+  EXPECT_NEAR(row(kCorrectedPrices, 4, "Falcon 9 FT").ours, 30.0, 10.0);
+  EXPECT_GT(row(kThesisPrices, 4, "Falcon 9 FT").ours, 35.9);
+}
+
+TEST_F(CostValidation, ConventionsAgreeOnExpendableTotals) {
+  // The conventions move the vehicle-level items between the stages, not the vehicle's totals.
+  for (std::size_t f : {kTfu, kDevelopment, kManufacturing})
+    EXPECT_TRUE(within_relative(row(kCorrectedBreakdown, f, "expendable, vehicle").ours, row(kThesisBreakdown, f, "expendable, vehicle").ours, 1e-12));
+  // CORRECTED's reusable stage 1 is divided once: four times THESIS's less the vehicle-level items it
+  // no longer carries, so at least twice.
+  EXPECT_GT(row(kCorrectedBreakdown, kManufacturing, "reusable, stage 1").ours, 2 * row(kThesisBreakdown, kManufacturing, "reusable, stage 1").ours);
+}
+
+TEST_F(CostValidation, ThesisSection7_1CalibrationWithinTwoPercent) {
+  // Issue 9: operations (all four designs), amortised development and average manufacturing (the
+  // one-engine designs, whose TFU needs no split) within 2 %.
+  for (std::size_t f = 0; f < 3; ++f)
+    for (const auto& r : tables.at(kThesisCalibration).figures.at(f).rows) EXPECT_TRUE(within_relative(r.ours, r.thesis, 0.02)) << r.case_name;
+  // CORRECTED's operations: the conversion to k$ and Q_N per stage, 20-30 % above.
+  for (const auto& r : tables.at(kCorrectedCalibration).figures.at(0).rows) {
+    EXPECT_GT(r.ours / r.thesis, 1.2) << r.case_name;
+    EXPECT_LT(r.ours / r.thesis, 1.3) << r.case_name;
+  }
 }
 
 }  // namespace

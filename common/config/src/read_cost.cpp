@@ -54,6 +54,10 @@ CostParameters read_cost_parameters(const Document& doc) {
   set_fraction(doc, cost_field("learning_factor"), c.has_learning_factor(), c.learning_factor(), p.learning_factor, true);
   set_fraction(doc, cost_field("development_learning_factor"), c.has_development_learning_factor(),
                c.development_learning_factor(), p.development_learning_factor, true);
+  if (c.has_convention()) {
+    if (c.convention() == COST_CONVENTION_UNSET) doc.fail(cost_field("convention"), "must be CORRECTED or THESIS");
+    p.convention = c.convention() == THESIS ? ::srlv::CostConvention::thesis : ::srlv::CostConvention::corrected;
+  }
   if (c.has_learning_mode()) p.learning_mode = c.learning_mode() == NTH ? ::srlv::LearningMode::nth : ::srlv::LearningMode::average;
   set_fraction(doc, cost_field("management_product_assurance"), c.has_management_product_assurance(),
                c.management_product_assurance(), p.management_product_assurance, false);

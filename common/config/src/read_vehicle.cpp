@@ -191,9 +191,9 @@ VehicleModelConstants read_model_constants(const Document& doc) {
                       c.injector_pressure_drop_fraction(), s.injector_pressure_drop_fraction);
   }
   if (cfg.mass_model().has_correction_allocation())
-    k.correction_allocation = cfg.mass_model().correction_allocation() == PROPORTIONAL
-                                  ? ::srlv::CorrectionAllocation::proportional
-                                  : ::srlv::CorrectionAllocation::equipment;
+    k.correction_allocation = cfg.mass_model().correction_allocation() == PROPORTIONAL ? ::srlv::CorrectionAllocation::proportional
+                              : cfg.mass_model().correction_allocation() == EQUIPMENT  ? ::srlv::CorrectionAllocation::equipment
+                                                                                       : ::srlv::CorrectionAllocation::unpriced;
   return k;
 }
 

@@ -7,6 +7,7 @@
 #include "srlv/core/error.hpp"
 #include "srlv/cost/development.hpp"
 #include "srlv/cost/learning.hpp"
+#include "srlv/cost/money.hpp"
 #include "srlv/cost/operations.hpp"
 
 namespace srlv {
@@ -19,27 +20,77 @@ CostRange scaled(double value, const Cer& cer) {
 
 CostRange operator*(const CostRange& r, double f) { return {r.value * f, r.low * f, r.high * f}; }
 
-OperationsCost operations_cost(const Vehicle& v, const CostParameters& p, const PropellantCatalog& propellants) {
-  const double stages = static_cast<double>(v.stages.size());
-  const double gtow_Mg = v.gtow_kg / 1000.0;
-  // Operations learn over the programme's flights: the mean unit factor over all of them (Table 5.5's L).
-  const double learning = mean_unit_factor(1, p.total_launches, p.learning_factor);
-  OperationsCost ops;
-  ops.ground = ground_operations_keur(p, gtow_Mg, stages, learning);
-  for (const auto& s : v.stages) {
-    if (s.design.kind != StageKind::liquid) continue;  // a solid's propellant is priced with its casing
-    const auto& prop = propellants.get(s.design.propellant);
-    ops.propellant += propellant_keur(s.propellant_mass_kg, s.design.mixture_ratio, prop.fuel_price_eur_per_kg,
-                                      prop.oxidizer_price_eur_per_kg);
-  }
-  ops.flight_and_mission = flight_and_mission_operations_keur(p, p.complexity_per_stage_for(v.reuse.mode) * stages, learning);
-  ops.transport = transport_keur(p, gtow_Mg);
-  ops.fees_and_insurance = fees_and_insurance_keur(p, v.payload_mass_kg);
-  ops.indirect = indirect_operations_keur(p);
-  return ops;
+OperationsCost scaled(OperationsCost o, double f) {
+  for (double* x : {&o.ground, &o.propellant, &o.flight_and_mission, &o.transport, &o.fees_and_insurance, &o.indirect}) *x *= f;
+  return o;
 }
 
 }  // namespace
+
+OperationsCost operations_per_flight(const OperationsInputs& in, const CostParameters& p) {
+  const double gtow_Mg = in.gtow_kg / 1000.0;
+  // Operations learn over the programme's flights: the mean unit factor over all of them (Table 5.5's L).
+  const double learning = mean_unit_factor(1, p.total_launches, p.learning_factor);
+  OperationsCost ops;
+  ops.ground = ground_operations_keur(p, gtow_Mg, in.stages, learning);
+  ops.propellant = in.propellant_keur;
+  const auto sw = p.switches();
+  // Q_N: per stage (Table 5.5's 0.4N), or for the whole vehicle (the thesis's results).
+  const double complexity = p.complexity_per_stage_for(in.mode) * (sw.vehicle_complexity_not_per_stage ? 1.0 : in.stages);
+  ops.flight_and_mission = flight_and_mission_operations_keur(p, complexity, learning);
+  ops.transport = transport_keur(p, gtow_Mg);
+  ops.fees_and_insurance = fees_and_insurance_keur(p, in.payload_kg);
+  ops.indirect = indirect_operations_keur(p);
+  // The thesis published its operations in k EUR of 2015 as if they were the output currency: so
+  // that the output shows that number, the cost is divided by the conversion applied at the edge.
+  if (sw.operations_not_converted) ops = scaled(ops, 1.0 / keur2015_to_output_factor(p.currency, p.year));
+  return ops;
+}
+
+namespace {
+
+OperationsCost operations_cost(const Vehicle& v, const CostParameters& p, const PropellantCatalog& propellants) {
+  OperationsInputs in{.gtow_kg = v.gtow_kg, .payload_kg = v.payload_mass_kg, .stages = static_cast<double>(v.stages.size()),
+                      .mode = v.reuse.mode, .propellant_keur = 0};
+  for (const auto& s : v.stages) {
+    if (s.design.kind != StageKind::liquid) continue;  // a solid's propellant is priced with its casing
+    const auto& prop = propellants.get(s.design.propellant);
+    in.propellant_keur += propellant_keur(s.propellant_mass_kg, s.design.mixture_ratio, prop.fuel_price_eur_per_kg,
+                                          prop.oxidizer_price_eur_per_kg);
+  }
+  return operations_per_flight(in, p);
+}
+
+}  // namespace
+
+std::string_view convention_name(CostConvention c) { return c == CostConvention::thesis ? "THESIS" : "CORRECTED"; }
+
+ConventionSwitches switches_for(CostConvention c) {
+  if (c == CostConvention::corrected) return {};
+  return {.vehicle_items_with_first_stage = true,
+          .reused_stage_divided_twice = true,
+          .refurbishment_of_last_unit = true,
+          .f0_of_two_stages = true,
+          .vehicle_complexity_not_per_stage = true,
+          .operations_not_converted = true};
+}
+
+const std::vector<ConventionDifference>& convention_differences() {
+  static const std::vector<ConventionDifference> d = {
+      {"vehicle_items_with_first_stage", "avionics, power, adapter, fairing, equipment bay priced with stage 1 (amortised over its flights when reused)",
+       "priced with the top stage, built for every flight", &ConventionSwitches::vehicle_items_with_first_stage},
+      {"reused_stage_divided_twice", "reusable stage-1 manufacturing divided by its flights twice (Table 5.11)", "divided once",
+       &ConventionSwitches::reused_stage_divided_twice},
+      {"refurbishment_of_last_unit", "refurbishment a fraction of the last stage 1 built, per flight", "of the average stage 1, per flight (section 5.1.4)",
+       &ConventionSwitches::refurbishment_of_last_unit},
+      {"f0_of_two_stages", "f0 = 1.04^2 whatever the stages", "f0 = 1.04^N (section 5.1.2)", &ConventionSwitches::f0_of_two_stages},
+      {"vehicle_complexity_not_per_stage", "flight operations with Q_N = 0.4 (0.7 reusable) for the vehicle", "Q_N per stage (Table 5.5: 0.4N)",
+       &ConventionSwitches::vehicle_complexity_not_per_stage},
+      {"operations_not_converted", "operations in k EUR of 2015 shown as the output currency", "converted like every other cost",
+       &ConventionSwitches::operations_not_converted},
+  };
+  return d;
+}
 
 std::vector<std::string> cost_parameter_problems(const CostParameters& p) {
   std::vector<std::string> out;
@@ -77,22 +128,33 @@ CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const Cer
     return series.back().learning;
   };
 
+  const auto sw = p.switches();
+  const double reuses = p.first_stage_reuses;
   CostBreakdown c;
+  c.convention = p.convention;
   c.stages.resize(v.stages.size());
   for (const auto& item : cost_items(v, p)) {
     const Cer& cer = cers.get(item.cer);
     const double tfu_unit = cer.unit_cost_keur(item.unit_mass_kg);
     const auto dev = element_development(tfu_unit, item.units, p);
-    // A reusable first stage's units are built for first_stage_reuses flights each.
-    const bool reusable = item.stage == 0 && mode != ReuseMode::expendable;
+    // A reusable first stage's units are built for first_stage_reuses flights each; vehicle-level
+    // items fly with it only when they are priced with it (ConventionSwitches).
+    const bool reusable = item.stage == 0 && mode != ReuseMode::expendable && (!item.vehicle_level || sw.vehicle_items_with_first_stage);
     const long vehicles = reusable ? p.first_stages_built(mode) : p.total_launches;
-    double per_flight = man_factor * item.units * dev.fm1 * learning_of(item.units, vehicles);
-    if (reusable) per_flight /= p.first_stage_reuses;
+    const double per_unit_set = man_factor * item.units * dev.fm1;  // before learning
+    double per_flight = per_unit_set * learning_of(item.units, vehicles);
+    if (reusable) {
+      per_flight /= reuses;
+      // Refurbishment per flight: a fraction of the stage's average unit cost (section 5.1.4) or, as
+      // the thesis's results, of the last unit built; in either case per flight of it.
+      const double basis = sw.refurbishment_of_last_unit ? per_unit_set * last_set_learning(item.units, vehicles, p) / reuses : per_flight;
+      c.refurbishment += p.refurbishment_fraction_for(mode) * basis * (1.0 + mpa);
+      if (sw.reused_stage_divided_twice) per_flight /= reuses;  // Table 5.11's arithmetic
+    }
 
     const ItemCost ic{item, scaled(item.units * tfu_unit, cer), scaled(dev_factor * dev.without_mpa(), cer), scaled(per_flight, cer)};
     c.development_mpa += dev_factor * dev.mpa;
     c.manufacturing_mpa += mpa * per_flight;
-    if (reusable) c.refurbishment += p.refurbishment_fraction_for(mode) * per_flight * (1.0 + mpa);
     auto& stage = c.stages[item.stage];
     stage.tfu += ic.tfu;
     stage.development += ic.development;

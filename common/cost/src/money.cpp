@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <vector>
+
 #include "srlv/core/csv.hpp"
 #include "srlv/core/error.hpp"
 #include "srlv/data/embedded.hpp"
@@ -38,6 +40,25 @@ int MoneyConverter::first_year(const std::string& currency) {
 int MoneyConverter::last_year(const std::string& currency) {
   const int inflation = year_bound("cost/inflation.csv", true);
   return currency == "EUR" ? std::min(inflation, year_bound("cost/exchange_rates.csv", true)) : inflation;
+}
+
+double keur2015_to_output_factor(const std::string& currency, int year) {
+  // The tables parsed once: pricing under the THESIS convention needs the factor in every evaluation.
+  struct Factor {
+    std::string currency;
+    int year;
+    double factor;
+  };
+  static const std::vector<Factor> factors = [] {
+    std::vector<Factor> out;
+    for (const char* c : {"USD", "EUR"})
+      for (int y = MoneyConverter::first_year(c); y <= MoneyConverter::last_year(c); ++y)
+        out.push_back({c, y, MoneyConverter(c, y).from_keur2015(1.0)});
+    return out;
+  }();
+  for (const auto& f : factors)
+    if (f.year == year && f.currency == currency) return f.factor;
+  return MoneyConverter(currency, year).from_keur2015(1.0);  // throws the converter's InputError
 }
 
 MoneyConverter::MoneyConverter(std::string currency, int year) : currency_(std::move(currency)), year_(year) {

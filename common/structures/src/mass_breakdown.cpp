@@ -27,6 +27,7 @@ std::string_view element_name(Element e) {
     case Element::reuse_hardware: return "reuse_hardware";
     case Element::avionics: return "avionics";
     case Element::electrical_power: return "electrical_power";
+    case Element::inert_mass_correction: return "inert_mass_correction";
     case Element::count: break;
   }
   return "unknown";
@@ -47,6 +48,10 @@ void apply_inert_mass_correction(MassBreakdown& masses, double factor, std::init
     return;
   }
   const double added_kg = (factor - 1.0) * masses.sum_kg(modelled);
+  if (allocation == CorrectionAllocation::unpriced) {
+    masses[Element::inert_mass_correction] += added_kg;
+    return;
+  }
   for (const auto& s : shares) masses[s.element] += s.share * added_kg;
 }
 

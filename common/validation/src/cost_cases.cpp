@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "srlv/core/csv.hpp"
+#include "srlv/cost/development.hpp"
 #include "srlv/cost/money.hpp"
+#include "srlv/cost/operations.hpp"
 #include "srlv/data/embedded.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 
@@ -36,18 +38,24 @@ double part_value(const CostBreakdown& c, const std::string& quantity, const std
 
 }  // namespace
 
-CostParameters table_5_11_parameters() {
+CostParameters table_5_11_parameters(CostConvention convention) {
   CostParameters p;
+  p.convention = convention;
   p.total_launches = 100;
   p.launches_per_year = 20;
   p.first_stage_reuses = 4;
   return p;
 }
 
-std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propellants, const VehicleModelConstants& constants) {
+namespace {
+
+std::vector<ValidationTable> falcon9_tables(const PropellantCatalog& propellants, const VehicleModelConstants& model_constants,
+                                            CostConvention convention) {
   const CsvTable t(data::embedded_file("validation/table_5_10_5_11_falcon9_cost.csv"), "table_5_10_5_11_falcon9_cost.csv");
-  const auto parameters = table_5_11_parameters();
-  ValidationTable breakdown{"Tables 5.10-5.11: Falcon 9 FT cost by stage [k EUR 2015]", "",
+  const auto parameters = table_5_11_parameters(convention);
+  const auto constants = falcon9_cost_constants(model_constants);
+  const std::string which = std::string(" (") + std::string(convention_name(convention)) + ")";
+  ValidationTable breakdown{"Tables 5.10-5.11: Falcon 9 FT cost by stage [k EUR 2015]" + which, "",
                             {{"flight unit cost (TFU)", "k EUR", {}, ""},
                              {"development cost", "k EUR", {}, ""},
                              {"manufacturing, average per flight", "k EUR", {}, ""}}};
@@ -63,11 +71,14 @@ std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propel
   }
 
   breakdown.note =
-      "The vehicle totals agree; the split between the stages does not. The thesis's stage 2 TFU (17 071) is what its\n"
-      "modelled elements alone give with the 1.31862 correction on each; here the stage also carries the equipment bay's\n"
-      "avionics and power, the fairing and payload adapter and the equipment the correction stands for (pressurisation,\n"
-      "TVC, pipes, valves, harness), which the thesis must count in stage 1. The thesis's reusable stage-1 manufacturing\n"
-      "(2 074) is its stage cost over 25 units divided by the 4 flights twice; here it is divided once.";
+      convention == CostConvention::thesis
+          ? "THESIS: the vehicle-level items (avionics, power, adapter, fairing, equipment bay) priced with stage 1 and the\n"
+            "reusable stage-1 manufacturing divided by the 4 flights twice, as the thesis's tables do. The Falcon 9 of section\n"
+            "5.2 is priced with its inert-mass correction on the unmodelled equipment (mass_model EQUIPMENT): with the\n"
+            "correction unpriced (the default, which the thesis's chapter-7 results imply) its TFU would be 27 % low."
+          : "CORRECTED: the vehicle-level items are the top stage's, built for every flight; the reusable stage-1\n"
+            "manufacturing is divided by its flights once. The vehicle totals of the expendable are THESIS's; the split\n"
+            "between the stages and the reusable figures differ.";
 
   // Section 5.2's figures.
   const CsvTable text(data::embedded_file("validation/section_5_2_falcon9_price.csv"), "section_5_2_falcon9_price.csv");
@@ -80,7 +91,7 @@ std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propel
   const auto expendable = price(falcon9_ft(22800, ReuseMode::expendable, 0), parameters, propellants, constants);
   const auto reusable = price(falcon9_ft(13680, ReuseMode::rtls, 0.17), parameters, propellants, constants);
   const MoneyConverter usd2010("USD", 2010), usd2015("USD", 2015);
-  ValidationTable prices{"Section 5.2: Falcon 9 FT development and price per flight", "", {}};
+  ValidationTable prices{"Section 5.2: Falcon 9 FT development and price per flight" + which, "", {}};
   const auto add = [&](const std::string& name, const std::string& label, const std::string& unit, double ours) {
     const auto [thesis, actual] = figure(name, 1);
     prices.figures.push_back({label, unit, {{"Falcon 9 FT", actual, thesis, ours}}, ""});
@@ -93,6 +104,68 @@ std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propel
       usd2015.from_keur2015(reusable.cost.price_per_flight) / 1e3);
   add("price_drop_pct", "reusable price drop", "%", 100.0 * (1.0 - reusable.cost.price_per_flight / expendable.cost.price_per_flight));
   return {breakdown, prices};
+}
+
+ValidationTable calibration_table(CostConvention convention) {
+  const CsvTable t(data::embedded_file("validation/section_7_1_calibration.csv"), "section_7_1_calibration.csv");
+  ValidationTable table{std::string("Section 7.1: expendable RP-1 designs from their GTOW and stage TFUs [k USD FY2018] (") +
+                            std::string(convention_name(convention)) + ")",
+                        "",
+                        {{"operations per flight", "k USD", {}, ""},
+                         {"development, amortised (one-engine designs)", "k USD", {}, ""},
+                         {"manufacturing, average (one-engine designs)", "k USD", {}, ""}}};
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const auto c = calibration_case({.gtow_kg = t.number(r, "gtow_kg"), .payload_kg = t.number(r, "payload_kg"),
+                                     .engines_stage1 = static_cast<int>(t.number(r, "engines_stage1")),
+                                     .tfu_kusd = t.number(r, "tfu1_kusd2018") + t.number(r, "tfu2_kusd2018")},
+                                    convention);
+    const auto& name = t.cell(r, "design");
+    table.figures[0].rows.push_back({name, std::nullopt, t.number(r, "operations_kusd2018"), c.operations_kusd});
+    if (c.engines_stage1 != 1) continue;  // the stage-1 TFU is not split into its engines and the rest
+    table.figures[1].rows.push_back({name, std::nullopt, t.number(r, "development_amortized_kusd2018"), c.development_amortized_kusd});
+    table.figures[2].rows.push_back({name, std::nullopt, t.number(r, "manufacturing_kusd2018"), c.manufacturing_kusd});
+  }
+  table.note =
+      "Chapter 7 prices expendables with f1 = 1.1 (section 5.1.2's text: 1.0). Propellant: 92 % of GTOW less payload at\n"
+      "O/F 2.4 (Table 7.2's propellant masses are not given). THESIS reproduces the operations with Q_N 0.4 for the\n"
+      "vehicle and the total left in k EUR of 2015 under the k$ label; CORRECTED converts it and counts Q_N per stage.";
+  return table;
+}
+
+}  // namespace
+
+VehicleModelConstants falcon9_cost_constants(VehicleModelConstants constants) {
+  constants.correction_allocation = CorrectionAllocation::equipment;
+  return constants;
+}
+
+CalibrationCost calibration_case(const CalibrationInputs& in, CostConvention convention) {
+  CostParameters p;  // 20 launches a year, 100 launches (section 6.4)
+  p.convention = convention;
+  p.transcost.f1 = 1.1;  // chapter 7's expendables
+  const double money = MoneyConverter(p.currency, p.year).from_keur2015(1.0);
+  const double propellant_kg = 0.92 * (in.gtow_kg - in.payload_kg);
+  const auto ops = operations_per_flight({.gtow_kg = in.gtow_kg, .payload_kg = in.payload_kg, .stages = 2, .mode = ReuseMode::expendable,
+                                          .propellant_keur = propellant_keur(propellant_kg, 2.4, 3.7, 0.27)},
+                                         p);
+  // Every element one unit a vehicle (the one-engine designs): money is linear in the TFU.
+  const auto dev = element_development(in.tfu_kusd, 1, p);
+  const double development = development_factor(p, ReuseMode::expendable, 2) * (dev.without_mpa() + dev.mpa);
+  const double manufacturing =
+      manufacturing_factor(p) * (1.0 + p.management_product_assurance) * dev.fm1 * manufacturing_learning(1, p.total_launches, p);
+  return {.engines_stage1 = in.engines_stage1,
+          .operations_kusd = money * ops.total(),
+          .development_amortized_kusd = development / p.total_launches,
+          .manufacturing_kusd = manufacturing};
+}
+
+std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propellants, const VehicleModelConstants& constants) {
+  std::vector<ValidationTable> out;
+  for (const auto convention : {CostConvention::thesis, CostConvention::corrected})
+    for (auto& t : falcon9_tables(propellants, constants, convention)) out.push_back(std::move(t));
+  out.push_back(calibration_table(CostConvention::thesis));
+  out.push_back(calibration_table(CostConvention::corrected));
+  return out;
 }
 
 }  // namespace srlv::validation

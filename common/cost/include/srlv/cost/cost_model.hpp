@@ -48,6 +48,7 @@ struct OperationsCost {  // per flight, Table 5.6
 };
 
 struct CostBreakdown {
+  CostConvention convention = CostConvention::corrected;  // which arithmetic priced it
   std::vector<ItemCost> items;
   std::vector<StageCost> stages;
   CostRange tfu;
@@ -63,6 +64,19 @@ struct CostBreakdown {
   double price_per_flight = 0;        // Eq. 5.10
   double price_per_kg = 0;            // of payload
 };
+
+// What the operations cost of a flight depends on (Tables 5.5-5.6).
+struct OperationsInputs {
+  double gtow_kg = 0;        // M0
+  double payload_kg = 0;     // P
+  double stages = 0;         // N
+  ReuseMode mode = ReuseMode::expendable;
+  double propellant_keur = 0;  // the liquid propellants' cost per flight
+};
+
+// Operations per flight, k EUR of 2015 (under operations_not_converted: so that the output shows the
+// k EUR figure in the output currency).
+OperationsCost operations_per_flight(const OperationsInputs& inputs, const CostParameters& parameters);
 
 // Throws InputError for parameters out of range (see check_cost_parameters).
 CostBreakdown price_vehicle(const Vehicle& vehicle, const CostParameters& parameters, const CerTable& cers,

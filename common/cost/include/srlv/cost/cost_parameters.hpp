@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "srlv/vehicle/design.hpp"
 
@@ -15,11 +17,56 @@ enum class LearningMode {
   nth,      // the cost of the last unit built (Eq. 5.9's C_man,n)
 };
 
+// Which arithmetic prices a design. Both share one model; they differ only in the switches of
+// ConventionSwitches (README, "The cost conventions", lists them side by side).
+enum class CostConvention {
+  corrected,  // the default: the thesis's model with its arithmetic slips removed
+  thesis,     // the thesis's published arithmetic, to reproduce and compare its tables
+};
+
+std::string_view convention_name(CostConvention c);  // "CORRECTED", "THESIS"
+
+// The points on which the conventions differ, each a fact about the thesis's published numbers
+// (issue 9, reconstructed from its chapter-7 results and Table 5.11). THESIS turns all of them on.
+struct ConventionSwitches {
+  // Avionics, electrical power, payload adapter, fairing and the equipment-bay structure priced with
+  // the first stage (and, when it is reusable, amortised over its flights with it). Off: priced as
+  // the expendable hardware of the top stage, built for every flight.
+  bool vehicle_items_with_first_stage = false;
+  // A reusable first stage's manufacturing divided by its flights twice (Table 5.11: 26 448 k EUR over
+  // 25 units, / 4^2 gives its 2 074). Off: divided once.
+  bool reused_stage_divided_twice = false;
+  // Refurbishment of the last first stage built (its unit cost, not the mean over the units built)
+  // per flight: what the thesis's results show. Off: of the average unit cost (section 5.1.4).
+  bool refurbishment_of_last_unit = false;
+  // f0 = 1.04^2 whatever the number of stages, as the thesis's development/TFU ratios imply (its
+  // three-stage Pegasus XL; two-stage vehicles are the same either way). Off: 1.04^N, section 5.1.2.
+  bool f0_of_two_stages = false;
+  // Flight and mission operations with Q_N = 0.4 for the whole vehicle, not 0.4 per stage (Table
+  // 5.5 prints 0.4N; the thesis's chapter-7 operations totals come out with 0.4).
+  bool vehicle_complexity_not_per_stage = false;
+  // Operations published in k EUR of 2015 under a k$ (FY2018) label: the operations cost is taken to
+  // be in the output currency already, not converted (the thesis's chapter-7 totals).
+  bool operations_not_converted = false;
+};
+
+ConventionSwitches switches_for(CostConvention c);
+
+// The switches with what each does under THESIS and under CORRECTED, for reports.
+struct ConventionDifference {
+  std::string_view name;       // e.g. "reused_stage_divided_twice"
+  std::string_view thesis;     // what THESIS does
+  std::string_view corrected;  // what CORRECTED does
+  bool ConventionSwitches::*flag;
+};
+const std::vector<ConventionDifference>& convention_differences();
+
 struct TransCostFactors {
   std::optional<double> f1;           // technical development: 1.0 expendable, 1.2 reusable (section 5.1.2)
   double f3 = 1.0;                    // team experience (section 5.1.2)
   double f8 = 1.0;                    // country productivity, Table 5.5
-  double fc = 0.85;                   // assembly and integration: 0.85 vertical assembly, then transport (Table 5.5)
+  double fc = 0.7;                    // assembly and integration: Table 5.5's range 0.7-0.85; 0.7 is the thesis's nominal (its
+                                      // sensitivity analysis varies "f_c 0.7 + 0.3"; its chapter-7 operations come out with it)
   double fv = 0.8;                    // launch vehicle type, Table 5.5
   double f10_development = 0.8;       // cost engineering, section 5.1.2
   double f10_manufacturing = 0.8;     // section 5.1.3
@@ -67,6 +114,10 @@ struct CostParameters {
 
   std::string currency = "USD";                  // output currency and year (default: as the thesis's tables)
   int year = 2018;
+
+  CostConvention convention = CostConvention::corrected;
+  std::optional<ConventionSwitches> switches_override;  // one switch at a time (tests, studies); unset: the convention's
+  ConventionSwitches switches() const { return switches_override.value_or(switches_for(convention)); }
 
   double f1_for(ReuseMode mode) const { return transcost.f1.value_or(mode == ReuseMode::expendable ? 1.0 : 1.2); }
   double complexity_per_stage_for(ReuseMode mode) const {

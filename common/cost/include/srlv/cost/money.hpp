@@ -28,4 +28,7 @@ class MoneyConverter {
   double factor_;
 };
 
+// MoneyConverter(currency, year).from_keur2015(1), from tables parsed once (cheap to call).
+double keur2015_to_output_factor(const std::string& currency, int year);
+
 }  // namespace srlv

@@ -37,6 +37,10 @@ enum class Element : std::size_t {
   // Equipment bay of the top stage
   avionics,               // Eq. 3.32
   electrical_power,       // Eq. 3.33
+  // The mass an inert-mass correction adds under CorrectionAllocation::unpriced: counted in the
+  // stage's inert mass, priced by no CER (thesis Eq. 3.18 adds mass; Table 5.2's TVC,
+  // pressurisation, pipes, valves and harness have no mass relation).
+  inert_mass_correction,
   count
 };
 
@@ -63,7 +67,12 @@ enum class CorrectionAllocation {
   proportional,
   // The modelled elements unchanged and the added mass given to the equipment the relations leave
   // out (TVC, pressurisation, pipes, valves, harness), so that the cost model prices that equipment.
+  // No source gives the split or says that the thesis priced it.
   equipment,
+  // The modelled elements unchanged and the added mass in Element::inert_mass_correction, which the
+  // cost model does not price: what the thesis's cost results imply (its stage flight-unit costs are
+  // those of the modelled elements at their uncorrected mass). The default.
+  unpriced,
 };
 
 struct EquipmentShare {

@@ -50,7 +50,7 @@ struct VehicleModelConstants {
   PropulsionConstants propulsion;
   LiquidStageConstants liquid;
   SolidMotorConstants solid;
-  CorrectionAllocation correction_allocation = CorrectionAllocation::equipment;
+  CorrectionAllocation correction_allocation = CorrectionAllocation::unpriced;
   // With CorrectionAllocation::equipment, the shares of the added mass. No source gives this split:
   // equal shares over the equipment that the liquid-stage relations leave out, and, for a solid
   // motor, its harness, the one element of Table 5.1 its relations leave out.
