@@ -58,7 +58,14 @@ nlohmann::json flight_json(const FlightResult& f) {
   if (f.descent) {
     const auto& d = *f.descent;
     out["descent"] = {{"reason", d.reason},
+                      {"end", return_end_name(d.end)},
                       {"boostback_time_s", d.boostback_time_s},
+                      {"reentry_burn_flown", d.reentry_burn_flown},
+                      {"reentry_start_speed_mps", d.reentry_start_speed_mps},
+                      {"reentry_end_speed_mps", d.reentry_end_speed_mps},
+                      {"landing_burn_flown", d.landing_burn_flown},
+                      {"landing_burn_start_speed_mps", d.landing_burn_start_speed_mps},
+                      {"landing_burn_trials", d.landing_burn_trials},
                       {"reentry_start_altitude_m", d.reentry_start_altitude_m},
                       {"reentry_end_altitude_m", d.reentry_end_altitude_m},
                       {"landing_burn_start_altitude_m", d.landing_burn_start_altitude_m},
@@ -102,8 +109,10 @@ std::string flight_text(const FlightResult& f) {
     const auto& d = *f.descent;
     TextTable r({"return", "value"});
     r.add_row({"boostback time [s]", fixed(d.boostback_time_s, 1)});
-    r.add_row({"re-entry burn [km]", fmt::format("{:.1f} -> {:.1f}", d.reentry_start_altitude_m / 1e3, d.reentry_end_altitude_m / 1e3)});
-    r.add_row({"landing burn start [km]", fixed(d.landing_burn_start_altitude_m / 1e3, 3)});
+    r.add_row({"re-entry burn [km]", d.reentry_burn_flown ? fmt::format("{:.1f} -> {:.1f}", d.reentry_start_altitude_m / 1e3, d.reentry_end_altitude_m / 1e3) : "not flown"});
+    if (d.reentry_burn_flown) r.add_row({"re-entry burn [m/s]", fmt::format("{:.0f} -> {:.0f}", d.reentry_start_speed_mps, d.reentry_end_speed_mps)});
+    r.add_row({"landing burn start [km, m/s]", d.landing_burn_flown ? fmt::format("{:.3f} at {:.0f}", d.landing_burn_start_altitude_m / 1e3, d.landing_burn_start_speed_mps) : "not flown"});
+    r.add_row({"how it ended", return_end_name(d.end)});
     r.add_row({"landing altitude [m]", fixed(d.landing_altitude_m, 2)});
     r.add_row({"landing speed [m/s]", fixed(d.landing_speed_mps, 2)});
     r.add_row({"landing downrange [km]", fixed(d.landing_downrange_m / 1e3, 2)});

@@ -108,7 +108,7 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   s.earth.use_j2 = fl.use_j2();
   m.ascent = read_limits(doc, fl.ascent(), m.ascent, "ascent");
   m.meco_altitude_above_downrange =
-      fl.ascent().has_meco_altitude_above_downrange() ? fl.ascent().meco_altitude_above_downrange() : design.reuse.mode != ::srlv::ReuseMode::expendable;
+      fl.ascent().has_meco_altitude_above_downrange() ? fl.ascent().meco_altitude_above_downrange() : design.reuse.mode == ::srlv::ReuseMode::rtls;
 
   auto& p = in.plan;
   p.mode = design.reuse.mode;

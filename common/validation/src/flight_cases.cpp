@@ -1,5 +1,8 @@
 #include "srlv/validation/flight_cases.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <stdexcept>
 
 #include "srlv/core/constants.hpp"
@@ -32,10 +35,9 @@ ReturnPlan ses10_plan() {
   p.solve_landing_burn_start = true;
   p.landing_burn_start_min_m = 500;
   p.landing_burn_start_max_m = 15000;
-  // Falcon 9's four grid fins, which the thesis's aerodynamics could not model (section 4.4): about
-  // 1.2 m^2 of frontal area each at a drag coefficient of about 1.5 on it (Washington and Miller,
-  // AIAA 93-0035), on the 10.5 m^2 cross-section: 0.7. An estimate.
-  p.grid_fin_axial_coefficient = 0.7;
+  // Falcon 9's grid fins are left out, as the thesis's aerodynamics (section 4.4) left them out:
+  // the stage lands without them (examples/falcon9_ft_ses10.pbtxt shows how to add an estimate).
+  p.grid_fin_axial_coefficient = 0.0;
   return p;
 }
 
@@ -74,7 +76,21 @@ ValidationTable ses10_table(const Ses10Flight& flown) {
     if (t.has_number(r, "mission")) mission = t.number(r, "mission");
     out.figures.push_back({q, t.cell(r, "unit"), {{"SES-10", mission, t.number(r, "thesis"), ours(q)}}, ""});
   }
-  out.note = "ascent: " + a.reason + "\nreturn: " + d.reason;
+  // The thesis's final inclination is not a target: an 85 deg launch azimuth from 28.61 deg flies
+  // into the plane of its inertial azimuth, whatever the vehicle (spherical trigonometry).
+  const EarthModel earth;
+  const auto mission = ses10_mission();
+  const double speed_mps = std::sqrt(earth.gravitational_parameter / (earth.radius_m + mission.target_altitude_m));
+  const double inertial = inertial_azimuth_rad(earth, mission.latitude_rad, *mission.launch_azimuth_rad, speed_mps);
+  const double plane_deg = std::acos(std::cos(mission.latitude_rad) * std::sin(inertial)) * 180 / kPi;
+  const double thesis_inclination_deg = t.number(t.rows() - 1, "thesis");
+  const double azimuth_for_thesis_deg = launch_azimuth_rad(earth, mission.latitude_rad, deg_to_rad(thesis_inclination_deg), speed_mps) * 180 / kPi;
+  out.note = "ascent: " + a.reason + "\nreturn: " + d.reason +
+             fmt::format("\nfinal_inclination: an 85 deg azimuth from 28.61 deg is an inclination of {:.2f} deg (spherical trigonometry, "
+                         "Earth rotation included); the thesis's {:.2f} deg would need an azimuth of {:.1f} deg (or {:.1f}) and "
+                         "cannot be reached by holding 85 deg. The thesis's upper-stage pitch points (Table 4.1) were tuned to its model: here they end "
+                         "short of an orbit (examples/falcon9_ft_ses10.pbtxt carries re-tuned ones).",
+                         plane_deg, thesis_inclination_deg, azimuth_for_thesis_deg, 180 - azimuth_for_thesis_deg);
   return out;
 }
 

@@ -64,7 +64,8 @@ struct Mission {
   double altitude_tolerance = 0.03;           // fraction of the target altitude, REQ-TR-001
   double inclination_tolerance_rad = 1.0 * 3.14159265358979323846 / 180.0;  // REQ-TR-003
   UpperStageCutoff cutoff = UpperStageCutoff::target_energy;
-  // Section 4.3: for reusable vehicles the MECO altitude must exceed the MECO downrange distance.
+  // Section 4.3: for reusable vehicles the MECO altitude must exceed the MECO downrange distance
+  // (the config's default: on for RTLS, where the stage must fly back).
   bool meco_altitude_above_downrange = false;
   // Pitch points of each stage, degrees from the local horizontal, spread over the stage's burn at
   // 0, 5, 20, 60, 100 % (first stage) and 0, 50, 100 % (upper stages), or evenly for other counts.
