@@ -14,6 +14,7 @@ int run_cost(const ConfigCommandOptions& options) {
     std::cerr << "infeasible design: " << result.infeasible_reason << '\n';
     return kExitFailure;
   }
+  for (const auto& w : result.priced->warnings) std::cerr << options.config_path << ": warning: " << w << '\n';
   if (options.json) {
     auto out = vehicle_json(*result.priced);
     out["cost"] = cost_json(*result.priced);

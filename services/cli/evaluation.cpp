@@ -18,7 +18,8 @@ PricedOrInfeasible price_config(const std::string& config_path) {
   auto other = parameters;
   other.convention = parameters.convention == CostConvention::thesis ? CostConvention::corrected : CostConvention::thesis;
   PricedDesign out{design, vehicle.value(), parameters, price_vehicle(vehicle.value(), parameters, cers, propellants),
-                   MoneyConverter(parameters.currency, parameters.year), std::nullopt, price_vehicle(vehicle.value(), other, cers, propellants)};
+                   MoneyConverter(parameters.currency, parameters.year), std::nullopt, price_vehicle(vehicle.value(), other, cers, propellants),
+                   vehicle_warnings(design)};
   if (design.reuse.mode != ReuseMode::expendable) {
     const auto twin = build_vehicle(expendable_twin(design), propellants, constants);
     if (twin.feasible()) out.expendable_twin_cost = price_vehicle(twin.value(), parameters, cers, propellants);

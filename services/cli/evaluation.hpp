@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "srlv/config/document.hpp"
 #include "srlv/cost/cost_model.hpp"
@@ -22,6 +23,7 @@ struct PricedDesign {
   std::optional<CostBreakdown> expendable_twin_cost;
   // The same vehicle priced under the other cost convention (THESIS for CORRECTED and back).
   CostBreakdown other_convention_cost;
+  std::vector<std::string> warnings;  // vehicle_warnings of the design
 };
 
 // Reads FILE, builds and prices the design. Bad input throws ConfigError (exit 2); a design the

@@ -18,6 +18,7 @@ int run_vehicle(const ConfigCommandOptions& options) {
     std::cerr << "infeasible design: " << result.infeasible_reason << '\n';
     return kExitFailure;
   }
+  for (const auto& w : result.priced->warnings) std::cerr << options.config_path << ": warning: " << w << '\n';
   if (options.json) std::cout << vehicle_json(*result.priced).dump(2) << '\n';
   else std::cout << vehicle_text(*result.priced);
   return kExitOk;

@@ -5,6 +5,7 @@
 
 #include "srlv/config/read_cost.hpp"
 #include "srlv/config/read_vehicle.hpp"
+#include "srlv/vehicle/vehicle.hpp"
 
 namespace srlv::config {
 namespace {
@@ -17,7 +18,7 @@ const std::string kBase =
     "  chamber_pressure_bar { value: 100 }\n"                             // 4
     "  exit_pressure_bar { value: 0.8 }\n"                                // 5
     "  stage_diameter_m { value: 1.8 }\n"                                 // 6
-    "  exit_diameter_m { value: 0.5 }\n"                                  // 7
+    "  exit_diameter_m { value: 0.45 }\n"                                 // 7
     "  burn_time_s { value: 160 }\n"                                      // 8
     "  mixture_ratio { value: 2.4 }\n"                                    // 9
     "}\n"                                                                 // 10
@@ -92,7 +93,25 @@ TEST(Config, ExitPressureAboveChamberPressure) {
   EXPECT_EQ(f.field, "stage[1].exit_pressure_bar");
 }
 
+TEST(Config, NozzlesMustPackWithinTheStage) {
+  // Nine 1.9 m exits on a 1.8 m stage: no ring or hexagonal pattern holds them (issue 9).
+  const auto f = failure_of(replace(kBase, "exit_diameter_m { value: 0.45 }", "exit_diameter_m { value: 1.9 }"));
+  EXPECT_EQ(f.line, 7);
+  EXPECT_EQ(f.field, "stage[1].exit_diameter_m");
+  EXPECT_NE(f.message.find("do not pack"), std::string::npos) << f.message;
+}
+
+TEST(Config, BottomStageNozzleMayBeWiderThanTheStage) {
+  // The Pegasus XL's Orion 50S XL: a 1.422 m exit on a 1.275 m stage. One engine on the bottom stage:
+  // legal, a warning for the report.
+  const auto text = replace(replace(kBase, "engines: 9", "engines: 1"), "exit_diameter_m { value: 0.45 }", "exit_diameter_m { value: 1.9 }");
+  const auto doc = Document::parse(text, "design.pbtxt");
+  const auto design = read_vehicle_design(*doc, PropellantCatalog::builtin());
+  ASSERT_EQ(vehicle_warnings(design).size(), 1U);
+}
+
 TEST(Config, ExitDiameterLargerThanTheStage) {
+  // An upper stage's nozzle must fit its interstage (the 1.8 m of the stage below).
   const auto f = failure_of(replace(kBase, "exit_diameter_m { value: 1.2 }", "exit_diameter_m { value: 2.0 }"));
   EXPECT_EQ(f.line, 15);
   EXPECT_EQ(f.field, "stage[2].exit_diameter_m");

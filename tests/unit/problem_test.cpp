@@ -62,6 +62,7 @@ TEST(LauncherProblem, FitnessCasesOfEquations6_1To6_7) {
   // The middle of the bounds: a vehicle that flies; its fitness lies in the band of its case.
   std::vector<double> mid;
   for (std::size_t i = 0; i < problem.space().size(); ++i) mid.push_back((problem.space().bounds().lower[i] + problem.space().bounds().upper[i]) / 2);
+  mid[3] = 0.4;  // nine 1.1 m exits do not pack in the 1.75 m stage (engine_cluster_diameter_m); 0.4 m do
   const auto m = problem.evaluate(mid);
   EXPECT_GT(m.gtow_kg, 0);
   EXPECT_EQ(launcher_case_of(m.fitness, problem.settings()), static_cast<int>(m.fitness_case));

@@ -113,5 +113,20 @@ TEST(MassBreakdown, ProportionalCorrectionScalesEveryModelledElement) {
   EXPECT_EQ(m[Element::avionics], 100);
 }
 
+TEST(EngineCluster, RingAndHexagonalPatterns) {
+  // Circles of diameter d in the smallest enclosing circle, by hand: one ring of n touching circles has
+  // its centres at d / (2 sin(pi/n)); 2 side by side: 2d; 7 (6 around 1): 3d; 9 (8 around 1, Falcon 9's
+  // octaweb): (1 / sin(22.5 deg) + 1) d = 3.613 d; 19 on the hexagonal pattern (1 + 6 + 12): 5d.
+  EXPECT_DOUBLE_EQ(engine_cluster_diameter_m(1, 1.422), 1.422);
+  EXPECT_NEAR(engine_cluster_diameter_m(2, 1.0), 2.0, 1e-12);
+  EXPECT_NEAR(engine_cluster_diameter_m(3, 1.0), 1.0 / std::sin(kPi / 3) + 1.0, 1e-12);
+  EXPECT_NEAR(engine_cluster_diameter_m(7, 1.0), 3.0, 1e-12);
+  EXPECT_NEAR(engine_cluster_diameter_m(9, 1.0), 1.0 / std::sin(kPi / 8) + 1.0, 1e-12);
+  EXPECT_NEAR(engine_cluster_diameter_m(19, 1.0), 5.0, 1e-12);
+  // Falcon 9 FT (Table 4.1): nine 0.988 m exits pack in its 3.66 m; nine 1.9 m exits do not fit 1.95 m.
+  EXPECT_LT(engine_cluster_diameter_m(9, 0.988), 3.66);
+  EXPECT_GT(engine_cluster_diameter_m(9, 1.9), 1.95);
+}
+
 }  // namespace
 }  // namespace srlv

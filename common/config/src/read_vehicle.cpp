@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "srlv/core/constants.hpp"
+#include "srlv/structures/launcher_elements.hpp"
 
 namespace srlv::config {
 namespace {
@@ -90,9 +91,19 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
 
   d.exit_diameter_m = need(s.has_exit_diameter_m(), s.exit_diameter_m(), "exit_diameter_m");
   check_positive(doc, child(at, "exit_diameter_m"), d.exit_diameter_m);
-  if (d.exit_diameter_m > d.diameter_m)
+  // Nozzle geometry (README, "vehicle constraints"): several engines must pack within the stage; an
+  // upper stage's nozzles must fit its interstage, which has the diameter of the stage below; the
+  // bottom stage's single nozzle may be wider than the stage (Orion 50S XL: 1.422 m on 1.275 m), a
+  // warning (vehicle_warnings).
+  const double cluster_m = engine_cluster_diameter_m(d.engines, d.exit_diameter_m);
+  if (d.engines > 1 && cluster_m > d.diameter_m)
     doc.fail(child(at, "exit_diameter_m"),
-             fmt::format("{} m is larger than the stage diameter {} m", d.exit_diameter_m, d.diameter_m));
+             fmt::format("{} nozzles of {} m do not pack within the stage diameter {} m (a ring or hexagonal pattern needs {:.3f} m)",
+                         d.engines, d.exit_diameter_m, d.diameter_m, cluster_m));
+  if (below && cluster_m > below->diameter_m)
+    doc.fail(child(at, "exit_diameter_m"),
+             fmt::format("{:.4g} m of nozzle{} does not fit the interstage, {} m across (the stage below)", cluster_m,
+                         d.engines > 1 ? "s" : "", below->diameter_m));
 
   d.burn_time_s = need(s.has_burn_time_s(), s.burn_time_s(), "burn_time_s");
   check_positive(doc, child(at, "burn_time_s"), d.burn_time_s);

@@ -1,6 +1,8 @@
 #include "srlv/structures/launcher_elements.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "srlv/core/constants.hpp"
 
@@ -36,5 +38,25 @@ double avionics_mass_kg(double diameter_m, double vehicle_length_m) {
 double electrical_power_mass_kg(double avionics_mass_kg) { return 0.3321 * avionics_mass_kg; }
 
 double payload_adapter_mass_kg(double payload_mass_kg) { return 0.00477536 * std::pow(payload_mass_kg, 1.01317); }
+
+double engine_cluster_diameter_m(int engines, double exit_diameter_m) {
+  const double d = exit_diameter_m;
+  if (engines <= 1) return d;
+  // One ring of n touching exits: centre radius d / (2 sin(pi/n)).
+  const auto ring_radius = [d](int n) { return n < 2 ? 0.0 : d / (2.0 * std::sin(kPi / n)); };
+  double best = 2.0 * ring_radius(engines) + d;
+  // A ring of n - 1 around a central exit: the ring at least d from the centre.
+  best = std::min(best, 2.0 * std::max(d, ring_radius(engines - 1)) + d);
+  // A hexagonal pattern (spacing d) around a central exit: the n lattice points nearest the centre.
+  if (engines > 7) {
+    std::vector<double> r2;
+    const int rings = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(engines)))) + 1;
+    for (int i = -rings; i <= rings; ++i)
+      for (int j = -rings; j <= rings; ++j) r2.push_back(i * i + j * j + i * j);  // |i a + j b|^2 / d^2, 60 degrees apart
+    std::nth_element(r2.begin(), r2.begin() + (engines - 1), r2.end());
+    best = std::min(best, 2.0 * d * std::sqrt(r2[static_cast<std::size_t>(engines - 1)]) + d);
+  }
+  return best;
+}
 
 }  // namespace srlv

@@ -75,6 +75,15 @@ double default_reserved_propellant_fraction(ReuseMode mode) {
   return 0.0;
 }
 
+std::vector<std::string> vehicle_warnings(const VehicleDesign& design) {
+  std::vector<std::string> out;
+  if (design.stages.empty()) return out;
+  const auto& s = design.stages.front();
+  if (s.exit_diameter_m > s.diameter_m)
+    out.push_back(fmt::format("stage 1: the nozzle exit ({} m) is wider than the stage ({} m)", s.exit_diameter_m, s.diameter_m));
+  return out;
+}
+
 double Vehicle::inert_mass_kg() const {
   double sum = fairing_mass_kg + payload_adapter_mass_kg;
   for (const auto& s : stages) sum += s.inert_mass_kg();

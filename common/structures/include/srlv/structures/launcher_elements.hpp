@@ -19,4 +19,10 @@ double avionics_mass_kg(double diameter_m, double vehicle_length_m);  // Eq. 3.3
 double electrical_power_mass_kg(double avionics_mass_kg);            // Eq. 3.33
 double payload_adapter_mass_kg(double payload_mass_kg);              // Eq. 3.34
 
+// The diameter of the smallest circle that holds `engines` nozzle exits of `exit_diameter_m`, laid
+// out on one ring, on a ring around a central nozzle, or on a hexagonal pattern around a central
+// nozzle, whichever is smallest (a project relation: the thesis checks only De <= Ds). One engine:
+// its exit diameter; nine: 3.61 De (Falcon 9's octaweb, 8 around 1).
+double engine_cluster_diameter_m(int engines, double exit_diameter_m);
+
 }  // namespace srlv

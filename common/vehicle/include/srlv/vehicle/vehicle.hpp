@@ -7,6 +7,7 @@
 // stage: equipment bay structure) and pad interface -> inert-mass correction -> vehicle assembly
 // (fairing, avionics and power in the equipment bay, payload adapter) -> reuse hardware.
 
+#include <string>
 #include <vector>
 
 #include "srlv/core/error.hpp"
@@ -58,6 +59,11 @@ struct StagePosition {
 // added by build_vehicle. An omitted interstage serves the validation of bare stages (Table 3.10).
 Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, const PropellantCatalog& propellants,
                            const VehicleModelConstants& constants, Interstage interstage = Interstage::included);
+
+// What is legal but unusual in a design, for a fixed design's report: the bottom stage's single
+// nozzle wider than the stage (real motors have it: Orion 50S XL, 1.422 m on a 1.275 m stage). The
+// optimiser keeps the thesis's constraint and scores such a candidate infeasible.
+std::vector<std::string> vehicle_warnings(const VehicleDesign& design);
 
 // The whole vehicle. A design the models cannot build (a nozzle that does not expand, a chamber
 // state outside the propellant data, no propellant) is infeasible with a reason.
