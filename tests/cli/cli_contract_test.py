@@ -33,9 +33,10 @@ r = run('cost', '--config', os.path.join(examples, 'falcon9_ft_ses10.pbtxt'), '-
 check(r.returncode == 0, f'cost --json exited {r.returncode}: {r.stderr}')
 cost = json.loads(r.stdout).get('cost', {}) if r.returncode == 0 else {}
 for key in ['tfu', 'development', 'development_amortized', 'manufacturing', 'operations', 'recovery',
-            'refurbishment', 'cost_per_flight', 'price_per_flight', 'price_per_kg', 'currency', 'year']:
+            'refurbishment', 'cost_per_flight', 'price_per_flight', 'price_per_kg', 'currency', 'year', 'convention']:
     check(key in cost, f'cost --json: cost lacks {key}')
 check(cost.get('currency') == 'USD' and cost.get('year') == 2018, f'cost --json: currency/year {cost.get("currency")} {cost.get("year")}')
+check(cost.get('convention') == 'CORRECTED', f'cost --json: convention {cost.get("convention")} (default CORRECTED)')
 # DRL (the example) recovers at 50 % of operations by default.
 if cost:
     check(abs(cost['recovery'] - 0.5 * cost['operations']) < 1e-6 * cost['operations'], 'cost --json: DRL recovery is not half the operations')

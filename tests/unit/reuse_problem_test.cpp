@@ -64,7 +64,7 @@ const std::string kReturnConfig =
     "}\n"                                                                                  // 5
     "stage { kind: LIQUID propellant: LOX_RP1 engines: 9\n"                                // 6
     "  chamber_pressure_bar { value: 100 } exit_pressure_bar { value: 0.8 }\n"             // 7
-    "  stage_diameter_m { value: 1.8 } exit_diameter_m { value: 0.5 }\n"                   // 8
+    "  stage_diameter_m { value: 1.8 } exit_diameter_m { value: 0.45 }\n"                   // 8
     "  burn_time_s { value: 160 } mixture_ratio { value: 2.4 }\n"                          // 9
     "  pitch_deg { value: 89 } pitch_deg { value: 80 } pitch_deg { value: 60 } }\n"        // 10
     "stage { kind: LIQUID propellant: LOX_RP1\n"                                           // 11
