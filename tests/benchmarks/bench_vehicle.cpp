@@ -46,6 +46,22 @@ void BM_BuildAndPriceVehicle(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildAndPriceVehicle);
 
+// The same under the THESIS cost convention (its operations take the output-currency factor).
+void BM_BuildAndPriceVehicleThesisConvention(benchmark::State& state) {
+  const auto catalog = srlv::PropellantCatalog::builtin();
+  const auto cers = srlv::CerTable::builtin();
+  const srlv::VehicleModelConstants constants;
+  srlv::CostParameters parameters;
+  parameters.convention = srlv::CostConvention::thesis;
+  const auto design = reference_design();
+  for (auto _ : state) {
+    auto v = srlv::build_vehicle(design, catalog, constants);
+    auto c = srlv::price_vehicle(v.value(), parameters, cers, catalog);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_BuildAndPriceVehicleThesisConvention);
+
 }  // namespace
 
 BENCHMARK_MAIN();

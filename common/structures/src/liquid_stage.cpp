@@ -40,6 +40,12 @@ LiquidStageSizing size_liquid_stage(const LiquidStageInput& in, const LiquidStag
   const double oxidizer_share = oxidizer_volume_m3 / (oxidizer_volume_m3 + fuel_volume_m3);
   const double tank_pressure_Pa = c.tank_pressure_Pa + c.injector_pressure_drop_fraction * in.chamber_pressure_Pa;
   s.tank_wall_thickness_m = tank_pressure_Pa * c.wall_safety_factor * d / (2.0 * c.tank_allowable_stress_Pa);  // Eq. 3.23
+  // Each tank a cylinder closed by two hemispherical domes (a sphere's area per tank). Re-read for
+  // small upper stages (issue 9): one dome pair for the whole stack, as Eq. 3.22's volume term and
+  // Eq. 3.24's area might suggest, would make a 1.8 m, 9 t upper stage's modelled mass about 20 %
+  // lighter, but the thesis's own model values of Table 3.10 refute it (Zenit stage 3 -4 % -> -26 %,
+  // Ariane 5 stage 2 -5 % -> -28 %, Centaur +10 % -> -2 %); Eq. 3.20-3.27 give no other reading
+  // that separates small stages from large ones, so the relations stay as printed.
   const double sphere_m2 = kPi * d * d;
   const auto tank_wall_area_m2 = [&](double share) { return kPi * d * s.tank_length_m * share + sphere_m2; };
   const double wall_kg_per_m2 = s.tank_wall_thickness_m * c.tank_density_kg_per_m3;
