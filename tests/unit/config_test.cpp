@@ -187,6 +187,19 @@ TEST(CostConfig, BadInputsNameTheirField) {
   EXPECT_EQ(cost_failure_of("cost { learning_factor: 0 }\n").field, "cost.learning_factor");
   EXPECT_EQ(cost_failure_of("cost { currency: \"GBP\" }\n").field, "cost.currency");
   EXPECT_EQ(cost_failure_of("cost { year: 1980 }\n").field, "cost.year");
+  EXPECT_EQ(cost_failure_of("cost {\n convention: COST_CONVENTION_UNSET }\n").field, "cost.convention");
+  EXPECT_EQ(cost_failure_of("cost {\n convention: COST_CONVENTION_UNSET }\n").line, 20);
+}
+
+TEST(CostConfig, Convention) {
+  // CORRECTED by default (README, "The cost conventions"); THESIS turns every switch on.
+  const auto p = read_cost_parameters(*Document::parse(kBase, "d.pbtxt"));
+  EXPECT_EQ(p.convention, ::srlv::CostConvention::corrected);
+  EXPECT_FALSE(p.switches().reused_stage_divided_twice);
+  const auto t = read_cost_parameters(*Document::parse(kBase + "cost { convention: THESIS }\n", "d.pbtxt"));
+  EXPECT_EQ(t.convention, ::srlv::CostConvention::thesis);
+  EXPECT_TRUE(t.switches().reused_stage_divided_twice);
+  EXPECT_TRUE(t.switches().operations_not_converted);
 }
 
 }  // namespace
