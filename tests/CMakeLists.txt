@@ -32,6 +32,9 @@ add_test(NAME cli_contract
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_contract_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_contract PROPERTIES LABELS cli)
+add_test(NAME cli_examples
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/examples_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli_examples PROPERTIES LABELS cli TIMEOUT 600)
 
 # Benchmarks (run by hand; figures go into the closing notes, never into assertions).
 if(SRLV_BUILD_BENCHMARKS)

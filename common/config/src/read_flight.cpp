@@ -15,6 +15,14 @@ double fixed_param(const Document& doc, const Parameter& p, const FieldPath& pat
   return p.value();
 }
 
+// A parameter's value, or, when checking a problem before its campaign, the middle of its range.
+double param_value(const Document& doc, const Parameter& p, const FieldPath& path, ReturnInputs mode) {
+  if (mode != ReturnInputs::check || !(p.has_min() || p.has_max())) return fixed_param(doc, p, path);
+  if (!p.has_min() || !p.has_max() || !std::isfinite(p.min()) || !std::isfinite(p.max()) || !(p.min() <= p.max()))
+    doc.fail(path, "needs finite min <= max to be free");
+  return (p.min() + p.max()) / 2;
+}
+
 PathLimits read_limits(const Document& doc, const PathConstraints& c, PathLimits limits, std::string_view name) {
   const auto set = [&](std::string_view field, bool has, double value, double& target, double scale) {
     if (!has) return;
@@ -32,6 +40,7 @@ PathLimits read_limits(const Document& doc, const PathConstraints& c, PathLimits
 
 FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs) {
   const auto& cfg = doc.config();
+  const auto param = [&](const Parameter& p, const FieldPath& path) { return param_value(doc, p, path, return_inputs); };
   FlightInputs in;
   auto& m = in.mission;
   const auto& mc = cfg.mission();
@@ -94,7 +103,7 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   for (int k = 0; k < cfg.stage_size(); ++k) {
     std::vector<double> points;
     for (int i = 0; i < cfg.stage(k).pitch_deg_size(); ++i)
-      points.push_back(fixed_param(doc, cfg.stage(k).pitch_deg(i), {{"stage", k}, {"pitch_deg", i}}));
+      points.push_back(param(cfg.stage(k).pitch_deg(i), {{"stage", k}, {"pitch_deg", i}}));
     if (points.empty()) doc.fail({{"stage", k}}, "has no pitch_deg points");
     m.pitch_deg.push_back(points);
   }
@@ -139,16 +148,16 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
     p.landing_throttle = r.max_throttle();
   }
   const FieldPath at = {{"reuse"}};
-  const auto need = [&](bool has, const Parameter& param, std::string_view field) {
+  const auto need = [&](bool has, const Parameter& given, std::string_view field) {
     if (!has) doc.fail(at, fmt::format("has no {} (needed to fly the return)", field));
-    return fixed_param(doc, param, {{"reuse"}, {field}});
+    return param(given, {{"reuse"}, {field}});
   };
   if (p.mode == ::srlv::ReuseMode::rtls) {
     p.boostback_time_s = need(r.has_boostback_time_s(), r.boostback_time_s(), "boostback_time_s");
     if (p.boostback_time_s < 0) doc.fail({{"reuse"}, {"boostback_time_s"}}, "must not be negative");
   }
-  if (r.has_boostback_pitch_deg()) p.boostback_pitch_rad = deg_to_rad(fixed_param(doc, r.boostback_pitch_deg(), {{"reuse"}, {"boostback_pitch_deg"}}));
-  if (r.has_yaw_deg()) p.yaw_rad = deg_to_rad(fixed_param(doc, r.yaw_deg(), {{"reuse"}, {"yaw_deg"}}));
+  if (r.has_boostback_pitch_deg()) p.boostback_pitch_rad = deg_to_rad(param(r.boostback_pitch_deg(), {{"reuse"}, {"boostback_pitch_deg"}}));
+  if (r.has_yaw_deg()) p.yaw_rad = deg_to_rad(param(r.yaw_deg(), {{"reuse"}, {"yaw_deg"}}));
   p.reentry_start_altitude_m = need(r.has_reentry_start_altitude_m(), r.reentry_start_altitude_m(), "reentry_start_altitude_m");
   p.reentry_end_altitude_m = need(r.has_reentry_end_altitude_m(), r.reentry_end_altitude_m(), "reentry_end_altitude_m");
   if (p.reentry_end_altitude_m >= p.reentry_start_altitude_m)
@@ -167,14 +176,24 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
     p.landing_burn_start_min_m = landing.min();
     p.landing_burn_start_max_m = landing.max();
   } else {
-    p.landing_burn_start_altitude_m = fixed_param(doc, landing, {{"reuse"}, {"landing_burn_start_altitude_m"}});
+    p.landing_burn_start_altitude_m = param(landing, {{"reuse"}, {"landing_burn_start_altitude_m"}});
   }
   if (r.has_velocity_reduction_time_s()) {
-    p.velocity_reduction_time_s = fixed_param(doc, r.velocity_reduction_time_s(), {{"reuse"}, {"velocity_reduction_time_s"}});
+    p.velocity_reduction_time_s = param(r.velocity_reduction_time_s(), {{"reuse"}, {"velocity_reduction_time_s"}});
     if (p.velocity_reduction_time_s < 0) doc.fail({{"reuse"}, {"velocity_reduction_time_s"}}, "must not be negative");
   }
-  if (r.has_landing_downrange_m()) p.landing_downrange_m = fixed_param(doc, r.landing_downrange_m(), {{"reuse"}, {"landing_downrange_m"}});
+  if (r.has_landing_downrange_m()) p.landing_downrange_m = param(r.landing_downrange_m(), {{"reuse"}, {"landing_downrange_m"}});
   return in;
+}
+
+void check_flight_inputs(const Document& doc) {
+  const auto& c = doc.config();
+  VehicleDesign probe;
+  const auto mode = c.reuse().mode();
+  probe.reuse.mode = mode == RTLS ? ::srlv::ReuseMode::rtls : mode == DRL ? ::srlv::ReuseMode::drl : ::srlv::ReuseMode::expendable;
+  probe.stages.resize(1);
+  probe.stages.front().engines = c.stage_size() > 0 && c.stage(0).has_engines() ? c.stage(0).engines() : 1;
+  read_flight_inputs(doc, probe, ReturnInputs::check);
 }
 
 }  // namespace srlv::config

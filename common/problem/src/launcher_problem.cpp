@@ -82,6 +82,9 @@ LauncherProblem::LauncherProblem(const config::Document& doc, LauncherProblemSet
   p_ = std::make_unique<Prepared>(Prepared{doc.config(), doc.file_name(), DesignSpace(doc, settings.coupled_return ? Scope::everything : Scope::vehicle_and_ascent), settings,
                                            config::with_config_prices(doc, PropellantCatalog::builtin()), config::read_model_constants(doc),
                                            cost, CerTable::builtin(), MoneyConverter(cost.currency, cost.year)});
+  // What the flight needs to its end (the return included) is checked now, on the config as written,
+  // so that a problem lacking it is refused, with its file:line, before a campaign starts.
+  config::check_flight_inputs(doc);
 }
 
 LauncherProblem::~LauncherProblem() = default;

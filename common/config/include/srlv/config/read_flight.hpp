@@ -16,8 +16,16 @@ struct FlightInputs {
   FlightSettings settings;
 };
 
-enum class ReturnInputs { read, skip };  // skip: the ascent alone (the return's parameters may be free)
+// read: everything the flight needs, fixed; skip: the ascent alone (the return's parameters may be
+// free); check: everything, free parameters taken at the middle of their ranges, to refuse a
+// problem that lacks what a later phase needs before its campaign starts.
+enum class ReturnInputs { read, skip, check };
 
 FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs = ReturnInputs::read);
+
+// Refuses (ConfigError, file:line) a problem whose flight lacks something it needs to its end, the
+// return included; free parameters are taken at mid-range. What the flight reads of the vehicle,
+// its reuse mode and first-stage engines, comes from the config directly.
+void check_flight_inputs(const Document& doc);
 
 }  // namespace srlv::config
