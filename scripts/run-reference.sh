@@ -27,6 +27,29 @@ cp "$config" "$out/problem.pbtxt"
   echo "- problem: \`$config\` (copied to problem.pbtxt); optimum: optimum.pbtxt (every parameter fixed: \`srlv simulate --config optimum.pbtxt\` flies it again)"
   echo "- built by: srlv $(git describe --always --dirty 2>/dev/null || echo unknown) on $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo
+  echo "## Verdict"
+  echo
+  python3 - "$out" <<'PY'
+import json, sys
+out = sys.argv[1]
+optimum = json.load(open(f'{out}/optimum.json'))
+flight = json.load(open(f'{out}/flight.json'))
+a, d = flight['ascent'], flight.get('descent')
+km = lambda m: m / 1e3
+print(f"- orbit (ORBIT criterion: both apsides within 3 % of the target, inclination within 1 deg): "
+      f"{'reached' if a['orbit_reached'] else 'NOT reached'}, {km(a['final_periapsis_altitude_m']):.1f} x "
+      f"{km(a['final_apoapsis_altitude_m']):.1f} km, e = {a['final_eccentricity']:.4f}, i = {a['final_inclination_deg']:.2f} deg"
+      + ('' if a['orbit_reached'] else f" ({a['reason']})"))
+if d:
+    distance = d['landing_distance_m']
+    print(f"- first stage (REQ-TR-004..006: within 1 m of the pad's altitude, below 5 m/s, within 5 km): "
+          f"{'landed' if d['landed'] else 'NOT landed'}, {distance:.0f} m from the pad at {d['landing_speed_mps']:.2f} m/s, "
+          f"altitude error {d['landing_altitude_m']:.2f} m, {d['propellant_left_kg']:.0f} kg of propellant left"
+          + ('' if d['landed'] else f" ({d['reason']})"))
+print(f"- price per flight {optimum['price_per_flight']:.0f} k {optimum.get('currency', '')} (FY{optimum.get('year', '')}), "
+      f"GTOW {optimum['gtow_kg']:.0f} kg, {optimum['evaluations']} evaluations")
+PY
+  echo
   echo "## Optimum"
   echo
   echo '```'
