@@ -34,7 +34,8 @@ double nose_first_axial(const SlenderBody& b, const FlowConditions& f) {
 
 double skin_friction_coefficient(double reynolds, double mach, double relative_roughness) {
   if (reynolds < 1e4) return 1.48e-2;
-  double cf = 1.0 / std::pow(1.50 * std::log(reynolds) - 5.6, 2);  // turbulent, smooth
+  const double smooth_root = 1.50 * std::log(reynolds) - 5.6;
+  double cf = 1.0 / (smooth_root * smooth_root);  // turbulent, smooth
   const double critical = 51.0 * std::pow(relative_roughness, -1.039);
   const double rough = 0.032 * std::pow(relative_roughness, 0.2);
   const bool roughness_limited = reynolds > critical;

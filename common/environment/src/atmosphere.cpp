@@ -30,7 +30,7 @@ constexpr Layer kLayers[] = {{0, -6.5e-3, 288.15, 101325.0},     {11000, 0.0, 21
                              {71000, -2.0e-3, 214.65, 3.956420}};
 
 double sutherland_viscosity(double temperature_K) {
-  return 1.458e-6 * std::pow(temperature_K, 1.5) / (temperature_K + 110.4);
+  return 1.458e-6 * temperature_K * std::sqrt(temperature_K) / (temperature_K + 110.4);
 }
 
 // Kinetic temperature above 86 km, geometric altitude in km (section 1.2.5 of the standard).

@@ -185,7 +185,8 @@ Vec3 guidance_heading(const GuidancePlane& plane, const Vec3& r, const Vec3& v, 
   const double to_gain_mps = std::max(plane.target_speed_mps - v.dot(along), 0.1 * plane.target_speed_mps);
   const double time_to_go_s = std::max(to_gain_mps / thrust_accel_mps2, 20.0);
   const double offset_m = r.dot(plane.normal), rate_mps = v.dot(plane.normal);
-  const double restoring_mps2 = plane.gravitational_parameter * offset_m * std::pow(r.norm(), -3);
+  const double r_m = r.norm();
+  const double restoring_mps2 = plane.gravitational_parameter * offset_m / (r_m * r_m * r_m);
   const double command_mps2 = -6 * offset_m / (time_to_go_s * time_to_go_s) - 4 * rate_mps / time_to_go_s + restoring_mps2;
   const double sin_yaw = std::clamp(command_mps2 / thrust_accel_mps2, -0.5, 0.5);  // at most 30 deg of yaw
   return std::sqrt(1 - sin_yaw * sin_yaw) * along + sin_yaw * across;
@@ -235,7 +236,11 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   c.angle_of_attack_rad = moving ? std::acos(std::clamp(c.body_axis.dot(wind_axis), -1.0, 1.0)) : 0.0;
 
 
-  if (moving && c.dynamic_pressure_Pa > 0) {
+  // Below a millipascal of dynamic pressure (above about 250 km on an ascent) the aerodynamic
+  // acceleration q S C / m is under 1.2e-4 m/s^2 for any vehicle here (S < 20 m^2, C < 3, m > 500
+  // kg), under 0.04 m/s over a 300 s burn: not computed.
+  constexpr double kNegligibleDynamicPressure_Pa = 1e-3;
+  if (moving && c.dynamic_pressure_Pa > kNegligibleDynamicPressure_Pa) {
     const double s_ref = kPi * p.body.diameter_m * p.body.diameter_m / 4;
     const double qs = c.dynamic_pressure_Pa * s_ref;
     FlowConditions flow{.mach = c.mach,
