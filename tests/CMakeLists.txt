@@ -58,3 +58,12 @@ add_test(NAME integration_dds_campaign
 set_tests_properties(integration_dds_campaign PROPERTIES LABELS "integration;fault" TIMEOUT 600)
 srlv_add_test(integration_dds_faults SOURCES integration/dds_faults_test.cpp DEPENDS srlv_coordinator LABELS "integration;fault")
 target_compile_definitions(integration_dds_faults PRIVATE SRLV_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+
+# The service under attack (issue 14): a hostile participant (forged results, a fake problem, a
+# ghost evaluator) and a second coordinator of the same campaign id, on real processes.
+add_executable(hostile_peer integration/hostile_peer.cpp)
+target_link_libraries(hostile_peer PRIVATE srlv_wire srlv_warnings)
+add_test(NAME integration_dds_hostile
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_hostile_test.py $<TARGET_FILE:srlv-coordinator>
+                 $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(integration_dds_hostile PROPERTIES LABELS "integration;fault" TIMEOUT 300)

@@ -7,8 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+
+#include "srlv/config/document.hpp"
 
 namespace srlv::coordinator {
 
@@ -23,53 +27,174 @@ std::vector<optim::Fitness> ThreadCampaignEvaluator::evaluate(std::span<const op
 }
 
 DdsCampaignEvaluator::DdsCampaignEvaluator(wire::Bus& bus, std::string campaign, DdsSettings settings)
-    : bus_(bus), campaign_(std::move(campaign)), settings_(settings) {}
+    : bus_(bus), campaign_(std::move(campaign)), settings_(settings), created_(Clock::now()) {}
+
+std::uint64_t DdsCampaignEvaluator::problem_hash() const {
+  return settings_.problem_hash != 0 ? settings_.problem_hash : bus_.published_problem_hash();
+}
+
+void DdsCampaignEvaluator::check_ownership(bool claiming) {
+  bus_.take_problems([&](wire::ProblemMessage&& p) {
+    if (!p.alive || p.campaign != campaign_ || p.coordinator == bus_.coordinator_id()) return;
+    if (claiming)
+      throw config::ConfigError("--campaign", 0, "--campaign",
+                                fmt::format("campaign {} is owned by a live coordinator ({}): choose another id, or stop that one", campaign_,
+                                            p.coordinator));
+    if (++foreign_problems_ <= 5)
+      spdlog::warn("campaign {}: another participant ({}) published a problem for this campaign: ignored (evaluators serve the owner)",
+                   campaign_, p.coordinator);
+  });
+}
+
+namespace {
+constexpr std::uint64_t kProbeEvery = 4;                             // batches between probes of a tripped evaluator
+constexpr auto kMatchWait = std::chrono::milliseconds(2000);         // how long a new evaluator's reader may take to match
+constexpr auto kClaimWindow = std::chrono::milliseconds(1500);       // how long another owner's Problem may take to arrive
+}  // namespace
 
 void DdsCampaignEvaluator::update_evaluators() {
   bus_.take_statuses([&](wire::StatusMessage&& s) {
-    if (s.alive && s.campaign == campaign_ && s.model_version == wire::model_version()) live_[s.evaluator] = std::max(1u, s.capacity);
-    else live_.erase(s.evaluator);
+    const auto it = live_.find(s.evaluator);
+    const bool bound_elsewhere = it != live_.end() && s.sender != it->second.sender;
+    if (!s.alive) {
+      if (it != live_.end() && (s.sender == 0 || !bound_elsewhere)) live_.erase(it);  // gone (0: its writer is no longer matched)
+      return;
+    }
+    if (s.sender == 0) return;
+    if (bound_elsewhere) {  // another participant claims a bound id: not believed
+      if (++foreign_statuses_ <= 5)
+        spdlog::warn("campaign {}: ignored a status for evaluator {} from another participant", campaign_, s.evaluator);
+      return;
+    }
+    if (s.campaign != campaign_ || s.model_version != wire::model_version()) {
+      if (it != live_.end()) live_.erase(it);
+      return;
+    }
+    const std::uint32_t capacity = std::clamp<std::uint32_t>(s.capacity, 1, kMaxEvaluatorCapacity);
+    if (it == live_.end()) {
+      Peer p;
+      p.sender = s.sender;
+      p.capacity = p.weight = capacity;
+      p.joined = Clock::now();
+      live_.emplace(s.evaluator, p);
+    } else {
+      it->second.capacity = capacity;
+      it->second.weight = std::min(it->second.weight, capacity);
+    }
   });
+}
+
+const std::string* DdsCampaignEvaluator::pick() {
+  bool any_healthy = false;
+  for (const auto& [id, p] : live_) any_healthy = any_healthy || (!p.tripped && p.weight > 0);
+  std::uint64_t total = 0;
+  const auto weight = [&](const Peer& p) -> std::uint64_t { return any_healthy ? (p.tripped ? 0 : p.weight) : p.capacity; };
+  for (const auto& [id, p] : live_) total += weight(p);
+  if (total == 0) return nullptr;
+  std::uint64_t slot = next_++ % total;
+  for (const auto& [id, p] : live_) {
+    if (slot < weight(p)) return &id;
+    slot -= weight(p);
+  }
+  return nullptr;
 }
 
 std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim::Vector> batch) {
   ++batch_;
+  // The campaign id is ours alone: a live coordinator that already owns it makes this one refuse to
+  // start (its durable Problem reaches us within discovery, kClaimWindow on loopback).
+  if (batch_ == 1)
+    while (Clock::now() - created_ < kClaimWindow) {
+      check_ownership(true);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  check_ownership(batch_ == 1);
   const auto waiting_since = Clock::now();
   for (update_evaluators(); live_.empty(); update_evaluators()) {
     if (Clock::now() - waiting_since > settings_.evaluator_wait) throw std::runtime_error("no evaluator joined the campaign " + campaign_);
     bus_.wait(100);
   }
-  // Assignments are volatile: let discovery match every live evaluator's reader before writing.
-  while (bus_.matched_assignment_readers() < live_.size() && Clock::now() - waiting_since < settings_.evaluator_wait) {
+  // Assignments are volatile: let discovery match a new evaluator's reader before writing (a peer
+  // that announces itself and never matches holds this up once, by kMatchWait).
+  const auto newest_join = [&] {
+    Clock::time_point t{};
+    for (const auto& [id, p] : live_) t = std::max(t, p.joined);
+    return t;
+  };
+  while (bus_.matched_assignment_readers() < live_.size() && Clock::now() - newest_join() < kMatchWait) {
     bus_.wait(20);
     update_evaluators();
   }
+  struct Assignee {
+    std::string id;
+    wire::Sender sender = 0;
+  };
   struct Outstanding {
-    std::string evaluator;
+    Assignee primary;                 // the one whose deadline counts (empty: not sent, due at once)
+    std::vector<Assignee> assigned;   // every evaluator given this candidate (a result from any counts)
     Clock::time_point sent;
     int errors = 0;
   };
   std::map<std::uint32_t, Outstanding> outstanding;
+  const std::uint64_t hash = problem_hash();
+  const auto send_to = [&](std::uint32_t index, const std::string& evaluator) {
+    wire::AssignmentMessage m{campaign_, batch_, index, evaluator, batch[index]};
+    m.problem_hash = hash;
+    return bus_.publish(m);
+  };
   const auto assign = [&](std::uint32_t index) {
-    std::vector<std::string> slots;  // every evaluator once per thread
-    for (const auto& [id, capacity] : live_) slots.insert(slots.end(), capacity, id);
-    const auto& evaluator = slots[next_++ % slots.size()];
-    const bool sent = bus_.publish(wire::AssignmentMessage{campaign_, batch_, index, evaluator, batch[index]});
-    const int errors = outstanding.count(index) ? outstanding[index].errors : 0;
-    // Not sent (the writer was blocked): no evaluator holds it, so the loop below sends it again.
-    outstanding[index] = {sent ? evaluator : std::string(), Clock::now(), errors};
+    auto& o = outstanding[index];
+    o.primary = {};
+    o.sent = Clock::now();
+    const std::string* evaluator = pick();
+    // Not sent (no evaluator, or the writer was blocked): no evaluator holds it, so the loop below sends it again.
+    if (!evaluator || !send_to(index, *evaluator)) return;
+    o.primary = {*evaluator, live_.at(*evaluator).sender};
+    o.assigned.push_back(o.primary);
   };
   for (std::uint32_t i = 0; i < batch.size(); ++i) assign(i);
+  // Probes: one candidate, held by a healthy evaluator as well, for each tripped evaluator due one.
+  for (auto& [id, p] : live_) {
+    if (!p.tripped || (batch_ - p.tripped_batch) % kProbeEvery != 0 || batch.empty()) continue;
+    const auto index = static_cast<std::uint32_t>(batch_ % batch.size());
+    auto& o = outstanding[index];
+    if (o.primary.id.empty() || o.primary.id == id || !send_to(index, id)) continue;
+    o.assigned.push_back({id, p.sender});
+  }
 
   std::vector<optim::Fitness> out(batch.size());
   last_.assign(batch.size(), {});
+  std::set<std::string> late;  // evaluators that missed this batch's deadline
   while (!outstanding.empty()) {
     bus_.wait(100);
     bus_.take_results([&](wire::ResultMessage&& r) {
+      // A tripped evaluator that answers (a probe, or a late answer; a duplicate counts too) gets half
+      // its capacity again, then all of it after a batch in time.
+      if (auto peer = live_.find(r.evaluator); peer != live_.end() && peer->second.tripped && r.sender != 0 && peer->second.sender == r.sender &&
+                                               r.campaign == campaign_ && r.problem_hash == hash && r.owner == bus_.nonce()) {
+        peer->second.tripped = false;
+        peer->second.weight = std::max(1u, peer->second.capacity / 2);
+        peer->second.recovered_batch = batch_;
+        spdlog::info("campaign {}: evaluator {} answered again: it gets work again", campaign_, r.evaluator);
+      }
       const auto it = outstanding.find(r.index);
       if (r.campaign != campaign_ || r.batch != batch_ || it == outstanding.end() || r.index >= batch.size()) {
         ++dropped_;  // duplicate, late or stray
         if (dropped_ <= 20) spdlog::warn("campaign {}: dropped a result for batch {} index {} from {} (duplicate, late or stray)", campaign_, r.batch, r.index, r.evaluator);
+        return;
+      }
+      const auto& assigned = it->second.assigned;
+      const bool from_assignee = r.sender != 0 && std::any_of(assigned.begin(), assigned.end(), [&](const Assignee& a) {
+                                   return a.id == r.evaluator && a.sender == r.sender;
+                                 });
+      if (!from_assignee || r.problem_hash != hash || r.owner != bus_.nonce()) {
+        ++rejected_;  // forged (not from the participant the candidate was assigned to), of another problem or coordinator
+        if (rejected_ <= 20)
+          spdlog::warn("campaign {}: rejected a result for candidate {} of batch {} claiming evaluator {}: {}", campaign_, r.index, r.batch,
+                       r.evaluator,
+                       !from_assignee ? "not from the participant it was assigned to"
+                       : r.problem_hash != hash ? "another problem hash"
+                                                : "an assignment of another coordinator");
         return;
       }
       bool finite = r.objectives.size() == expected_objectives_ && std::isfinite(r.violation);  // the wrong size is malformed
@@ -94,42 +219,93 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     });
     update_evaluators();
     const auto now = Clock::now();
+    // A missed deadline trips the evaluator: all it holds goes elsewhere now.
     for (auto& [index, o] : outstanding) {
-      const bool evaluator_gone = !live_.count(o.evaluator);
-      if ((evaluator_gone || now - o.sent > settings_.result_deadline) && !live_.empty()) {
+      if (o.primary.id.empty() || now - o.sent <= settings_.result_deadline) continue;
+      auto peer = live_.find(o.primary.id);
+      if (peer == live_.end() || peer->second.sender != o.primary.sender || peer->second.tripped) continue;
+      peer->second.tripped = true;
+      peer->second.weight = 0;
+      peer->second.tripped_batch = batch_;
+      peer->second.tripped_at = now;
+      ++trips_;
+      late.insert(o.primary.id);
+      spdlog::warn("campaign {}: evaluator {} missed the {} ms deadline: its candidates go elsewhere, it gets no work until it answers a probe",
+                   campaign_, o.primary.id, settings_.result_deadline.count());
+    }
+    for (auto& [index, o] : outstanding) {
+      const auto peer = live_.find(o.primary.id);
+      const bool gone = o.primary.id.empty() || peer == live_.end() || peer->second.sender != o.primary.sender;
+      const bool tripped_since = !gone && peer->second.tripped && peer->second.tripped_at >= o.sent;
+      const bool overdue = now - o.sent > settings_.result_deadline;  // also when every evaluator is tripped
+      if ((gone || tripped_since || overdue) && !live_.empty()) {
         ++reassigned_;
-        if (!o.evaluator.empty())
-          spdlog::info("campaign {}: candidate {} of batch {} sent again ({} {})", campaign_, index, batch_, o.evaluator,
-                       evaluator_gone ? "is gone" : "missed the deadline");
+        if (!o.primary.id.empty())
+          spdlog::info("campaign {}: candidate {} of batch {} sent again ({} {})", campaign_, index, batch_, o.primary.id,
+                       gone ? "is gone" : "missed the deadline");
         assign(index);
       }
     }
     if (live_.empty() && now - waiting_since > settings_.evaluator_wait)
       throw std::runtime_error("every evaluator of campaign " + campaign_ + " is gone");
   }
+  for (auto& [id, p] : live_)  // a batch answered in time: back to full capacity
+    if (!p.tripped && !late.count(id) && p.recovered_batch != batch_) p.weight = p.capacity;
   return out;
 }
 
 EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain, const std::string& campaign) {
   const pid_t parent = getpid();
+  const std::string d = std::to_string(domain);
+  // SIGTERM/SIGINT blocked across fork: the child resets the parent's handlers to the default, then
+  // unblocks, so a signal sent before its exec still ends it.
+  sigset_t block, previous;
+  sigemptyset(&block);
+  sigaddset(&block, SIGTERM);
+  sigaddset(&block, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &block, &previous);
   for (int k = 0; k < count; ++k) {
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("cannot start an evaluator process");
+    if (pid < 0) {
+      pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+      stop();
+      throw std::runtime_error("cannot start an evaluator process");
+    }
     if (pid == 0) {
+      signal(SIGTERM, SIG_DFL);
+      signal(SIGINT, SIG_DFL);
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (getppid() != parent) _exit(1);  // the parent died before the prctl
-      const std::string d = std::to_string(domain);
+      pthread_sigmask(SIG_SETMASK, &previous, nullptr);
       execl(executable.c_str(), executable.c_str(), "--campaign", campaign.c_str(), "--domain", d.c_str(), "--threads", "1",
             static_cast<char*>(nullptr));
       _exit(127);
     }
     pids_.push_back(pid);
   }
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
 }
 
-EvaluatorProcesses::~EvaluatorProcesses() {
+void EvaluatorProcesses::stop(std::chrono::milliseconds grace) {
   for (pid_t pid : pids_) kill(pid, SIGTERM);
-  for (pid_t pid : pids_) waitpid(pid, nullptr, 0);
+  const auto until = Clock::now() + grace;
+  std::vector<pid_t> left = pids_;
+  while (!left.empty()) {
+    std::erase_if(left, [](pid_t pid) { return waitpid(pid, nullptr, WNOHANG) != 0; });  // reaped, or not ours
+    if (left.empty()) break;
+    if (Clock::now() >= until) {
+      for (pid_t pid : left) {
+        spdlog::warn("evaluator process {} did not stop within {} ms: killed", pid, grace.count());
+        kill(pid, SIGKILL);  // also ends a stopped (SIGSTOP) process
+      }
+      for (pid_t pid : left) waitpid(pid, nullptr, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  pids_.clear();
 }
+
+EvaluatorProcesses::~EvaluatorProcesses() { stop(); }
 
 }  // namespace srlv::coordinator

@@ -38,39 +38,78 @@ class ThreadCampaignEvaluator final : public CampaignEvaluator {
 struct DdsSettings {
   std::chrono::milliseconds result_deadline{10000};   // an assignment unanswered this long is sent again
   std::chrono::milliseconds evaluator_wait{60000};    // how long to wait for a first evaluator
+  std::uint64_t problem_hash = 0;                     // the Problem's config_hash: in every Assignment, checked in every Result
 };
 
+// The most threads an evaluator's announced capacity counts for: a larger announcement (a bug, or a
+// hostile 4294967295) is clamped, never allocated.
+inline constexpr std::uint32_t kMaxEvaluatorCapacity = 256;
+
 // Publishes each candidate to one live evaluator (in turn over the live ones, each as many times as
-// it has threads: the work follows the capacity its status heartbeat announces), collects the results by (batch, index), and sends again the candidates of an
-// evaluator that dies (its status instance goes NOT_ALIVE: liveliness lease or exit) or that miss
-// their deadline. Duplicate, late and stray results are dropped and counted.
+// it has threads: the work follows the capacity its status heartbeat announces), collects the
+// results by (batch, index), and sends again the candidates of an evaluator that dies (its status
+// instance goes NOT_ALIVE: liveliness lease or exit) or that misses a deadline.
+//
+// Who is believed: an evaluator id is bound to the DDS participant whose status announced it first;
+// a Result counts only when it comes from that participant, names an evaluator the candidate was
+// assigned to, and carries the campaign's problem hash. Everything else is dropped and counted
+// (duplicate, late, stray: dropped_results; forged or of another problem: rejected_results).
+//
+// Campaign ids: the first batch waits until the DdsCampaignEvaluator is 1.5 s old, watching for a
+// live Problem of the same campaign from another coordinator: then it throws config::ConfigError
+// (exit 2) instead of mixing two campaigns. Results also carry the owner nonce of the Assignment.
+//
+// Circuit breaker: an evaluator that misses a deadline is tripped: every candidate it holds goes
+// elsewhere at once (a ghost costs one deadline, not one per candidate) and it gets no work. Every
+// few batches it is sent one probe, a candidate also held by a healthy evaluator (so the probe never
+// stalls the batch); when it answers, it gets half its capacity, then its full capacity after a
+// batch answered in time. When every live evaluator is tripped, they all get work again.
 class DdsCampaignEvaluator final : public CampaignEvaluator {
  public:
   DdsCampaignEvaluator(wire::Bus& bus, std::string campaign, DdsSettings settings = {});
   std::vector<optim::Fitness> evaluate(std::span<const optim::Vector> batch) override;
   std::size_t live_evaluators() const { return live_.size(); }
   long dropped_results() const { return dropped_; }
+  long rejected_results() const { return rejected_; }
   long reassigned() const { return reassigned_; }
+  long tripped() const { return trips_; }  // times an evaluator's breaker opened
 
  private:
+  struct Peer {
+    wire::Sender sender = 0;        // the participant bound to this evaluator id
+    std::uint32_t capacity = 1;     // clamped to kMaxEvaluatorCapacity
+    std::uint32_t weight = 1;       // candidates per turn now (0: tripped)
+    bool tripped = false;
+    std::uint64_t tripped_batch = 0, recovered_batch = 0;
+    std::chrono::steady_clock::time_point tripped_at{}, joined{};
+  };
   void update_evaluators();
+  const std::string* pick();  // the next evaluator in turn, by weight
+  std::uint64_t problem_hash() const;
+  // Problems of this campaign from another coordinator: a ConfigError when claiming (the first
+  // batch), a warning afterwards.
+  void check_ownership(bool claiming);
   wire::Bus& bus_;
   std::string campaign_;
   DdsSettings settings_;
-  std::map<std::string, std::uint32_t> live_;  // evaluator -> capacity (threads)
+  std::map<std::string, Peer> live_;  // evaluator id -> its participant and health
   std::uint64_t batch_ = 0;
   std::size_t next_ = 0;
   std::size_t expected_objectives_ = 1;  // the launcher problem's single objective
-  long dropped_ = 0, reassigned_ = 0;
+  long dropped_ = 0, rejected_ = 0, reassigned_ = 0, trips_ = 0, foreign_statuses_ = 0, foreign_problems_ = 0;
+  std::chrono::steady_clock::time_point created_;
 };
 
-// Evaluator processes started for a local campaign and stopped with it (SIGTERM, then waited for);
-// each dies with this process too (PR_SET_PDEATHSIG), so none is left behind, even after kill -9.
+// Evaluator processes started for a local campaign and stopped with it: SIGTERM, at most `grace`
+// to exit, then SIGKILL (a stopped or hung child never blocks the coordinator); each dies with this
+// process too (PR_SET_PDEATHSIG), so none is left behind, even after kill -9. SIGTERM and SIGINT
+// are blocked across fork, so one that reaches a child before its exec is not lost.
 class EvaluatorProcesses {
  public:
   EvaluatorProcesses(const std::string& executable, int count, int domain, const std::string& campaign);
   ~EvaluatorProcesses();
   const std::vector<pid_t>& pids() const { return pids_; }
+  void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));  // idempotent
 
  private:
   std::vector<pid_t> pids_;

@@ -9,10 +9,12 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -41,45 +43,120 @@ std::string host_name() {
 }
 
 // One campaign this evaluator serves: its own partition, its own problem.
+//
+// Whose problem: any participant can publish a Problem in the partition. The evaluator keeps the
+// live ones by participant, and binds the campaign to the participant whose assignments it is given
+// (an assignment is served only with the problem of the same participant and hash). Once bound, it
+// serves only that participant and never switches problems: a new problem from the owner (another
+// hash) is refused, and assignments from any other participant are dropped. The binding ends when
+// the owner's writers are gone (its exit, or its lease), so a resumed coordinator is served again.
 struct Served {
   std::unique_ptr<srlv::wire::Bus> bus;
   std::string campaign;
   srlv::wire::StatusMessage status;
+  std::map<srlv::wire::Sender, srlv::wire::ProblemMessage> problems;  // live problems, by participant
+  srlv::wire::Sender owner = 0;
+  std::uint64_t owner_hash = 0;
   std::unique_ptr<srlv::config::Document> doc;
   std::unique_ptr<srlv::problem::LauncherProblem> launcher;
-  std::vector<srlv::wire::AssignmentMessage> waiting;
-  bool refused = false;  // a problem came that cannot be served: answer with errors
+  std::vector<srlv::wire::AssignmentMessage> waiting;  // assignments that overtook their problem
+  bool refused = false;  // the owner's problem cannot be served: answer with errors
+  long ignored = 0;      // assignments and problems not believed
 };
 
-void take_problem(Served& c, const std::string& id) {
+constexpr std::size_t kMaxProblems = 16;       // live problems kept per campaign (a flood is not)
+constexpr std::size_t kMaxWaiting = 100000;    // assignments kept until their problem arrives
+
+void take_problems(Served& c, const std::string& id) {
   using namespace srlv;
-  auto p = c.bus->take_problem();
-  if (!p) return;
+  c.bus->take_problems([&](wire::ProblemMessage&& p) {
+    if (!p.alive || p.sender == 0) {
+      if (p.sender != 0) c.problems.erase(p.sender);
+      return;
+    }
+    if (p.campaign != c.campaign) return;
+    if (p.sender == c.owner && p.config_hash != c.owner_hash) {
+      if (++c.ignored <= 5)
+        spdlog::error("srlv-evaluator {}: campaign {}: its coordinator published another problem (hash {:x}, serving {:x}): refused, a "
+                      "campaign never changes its problem", id, c.campaign, p.config_hash, c.owner_hash);
+      return;
+    }
+    if (c.problems.size() >= kMaxProblems && !c.problems.count(p.sender)) {
+      if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: more than {} problems published: ignored", id, c.campaign, kMaxProblems);
+      return;
+    }
+    if (!c.problems.count(p.sender) && (!c.problems.empty() || (c.owner != 0 && p.sender != c.owner)) && ++c.ignored <= 5)
+      spdlog::warn("srlv-evaluator {}: campaign {}: a second participant publishes a problem for it (claiming coordinator {}): kept apart, "
+                   "served only with that participant's own assignments", id, c.campaign, p.coordinator);
+    c.problems[p.sender] = std::move(p);
+  });
+}
+
+// The participants still on the bus: problems of the gone are forgotten, and a gone owner unbinds.
+void prune(Served& c, const std::string& id) {
+  const auto problem_senders = c.bus->problem_senders();
+  const auto assignment_senders = c.bus->assignment_senders();
+  const auto has = [](const std::vector<srlv::wire::Sender>& v, srlv::wire::Sender s) { return std::find(v.begin(), v.end(), s) != v.end(); };
+  std::erase_if(c.problems, [&](const auto& entry) { return !has(problem_senders, entry.first); });
+  if (c.owner != 0 && !has(problem_senders, c.owner) && !has(assignment_senders, c.owner)) {
+    spdlog::info("srlv-evaluator {}: campaign {}: its coordinator is gone; waiting for the next", id, c.campaign);
+    c.owner = 0;
+    c.owner_hash = 0;
+    c.launcher.reset();
+    c.doc.reset();
+    c.refused = false;
+  }
+}
+
+// Binds the campaign to the owner of assignment `a` when its problem is here.
+bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a) {
+  using namespace srlv;
+  const auto p = c.problems.find(a.sender);
+  if (p == c.problems.end() || p->second.config_hash != a.problem_hash) return false;
+  c.owner = a.sender;
+  c.owner_hash = a.problem_hash;
   c.launcher.reset();
   c.refused = true;
-  if (p->model_version != wire::model_version()) {
-    spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, p->campaign, p->model_version,
+  if (p->second.model_version != wire::model_version()) {
+    spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign, p->second.model_version,
                   wire::model_version());
-    return;
+    return true;
   }
   try {
-    c.doc = config::Document::parse(p->config_text, "campaign " + p->campaign);
+    c.doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
     c.launcher = std::make_unique<problem::LauncherProblem>(*c.doc, problem::launcher_settings_of(*c.doc));
     c.refused = false;
   } catch (const std::exception& e) {
-    spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, p->campaign, e.what());
+    spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, c.campaign, e.what());
   }
+  return true;
 }
 
 void serve_assignments(Served& c, const std::string& id, srlv::optim::ThreadPool& pool) {
   using namespace srlv;
   // Assignments can overtake the problem (another topic): they wait until it is here.
   c.bus->take_assignments([&](wire::AssignmentMessage&& a) {
-    if (a.evaluator == id && a.campaign == c.campaign) c.waiting.push_back(std::move(a));
+    if (a.evaluator != id || a.campaign != c.campaign) return;
+    if (c.waiting.size() >= kMaxWaiting) {
+      if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: {} assignments without a problem: dropped", id, c.campaign, kMaxWaiting);
+      return;
+    }
+    c.waiting.push_back(std::move(a));
   });
-  if (c.waiting.empty() || (!c.launcher && !c.refused)) return;
-  std::vector<wire::AssignmentMessage> mine;
-  mine.swap(c.waiting);
+  if (c.waiting.empty()) return;
+  std::vector<wire::AssignmentMessage> mine, later;
+  for (auto& a : c.waiting) {
+    if (c.owner == 0) bind_owner(c, id, a);
+    if (c.owner == 0) {
+      later.push_back(std::move(a));
+    } else if (a.sender == c.owner) {
+      mine.push_back(std::move(a));
+    } else if (++c.ignored <= 5) {
+      spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment from a participant that does not own the campaign", id, c.campaign);
+    }
+  }
+  c.waiting.swap(later);
+  if (mine.empty()) return;
   c.status.load = static_cast<std::uint32_t>(mine.size());
   c.bus->publish(c.status);
   std::vector<wire::ResultMessage> results(mine.size());
@@ -87,9 +164,13 @@ void serve_assignments(Served& c, const std::string& id, srlv::optim::ThreadPool
     const auto& a = mine[i];
     auto& r = results[i];
     r = {a.campaign, a.batch, a.index, id, {}, 0, 0, 0, 0, 0, {}};
+    r.problem_hash = a.problem_hash;
+    r.owner = a.owner;
     const auto started = Clock::now();
     if (!c.launcher) {
       r.error = "the campaign's problem was refused (see the evaluator's log)";
+    } else if (a.problem_hash != c.owner_hash) {
+      r.error = fmt::format("an assignment of problem {:x}, the campaign's is {:x}", a.problem_hash, c.owner_hash);
     } else if (a.x.size() != c.launcher->space().size()) {  // malformed (wrong length, oversized): refused, logged
       r.error = fmt::format("a design vector of {} values for {} free parameters", a.x.size(), c.launcher->space().size());
       spdlog::warn("srlv-evaluator {}: campaign {}: {}", id, c.campaign, r.error);
@@ -126,11 +207,14 @@ int serve(const Options& o) {
   while (!stop_requested) {
     for (auto& c : served) {
       c.bus->wait(slice_ms);
-      take_problem(c, id);
+      take_problems(c, id);
       serve_assignments(c, id, pool);
     }
     if (Clock::now() - heartbeat > std::chrono::milliseconds(500)) {
-      for (auto& c : served) c.bus->publish(c.status);  // a heartbeat: capacity and load, and proof of progress
+      for (auto& c : served) {
+        prune(c, id);
+        c.bus->publish(c.status);  // a heartbeat: capacity and load, and proof of progress
+      }
       heartbeat = Clock::now();
     }
   }
@@ -144,7 +228,7 @@ int main(int argc, char** argv) {
   Options o;
   app.add_option("--campaign", o.campaigns, "Campaign id (its partition); repeat to serve several")->required();
   app.add_option("--domain", o.domain, "DDS domain id");
-  app.add_option("--threads", o.threads, "Evaluating threads");
+  app.add_option("--threads", o.threads, "Evaluating threads (1 to 1024)")->check(CLI::Range(1u, 1024u));
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);

@@ -3,7 +3,10 @@
 #include <dds/dds.h>
 
 #include <cstring>
+#include <map>
+#include <random>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "evaluation.h"
 
@@ -55,12 +58,45 @@ struct Bus::Entities {
   dds_entity_t progress_writer = 0, progress_reader = 0;
   dds_entity_t problem_writer = 0, assignment_writer = 0, result_writer = 0, status_writer = 0;
   dds_entity_t problem_reader = 0, assignment_reader = 0, result_reader = 0, status_reader = 0;
-  std::string campaign;
+  std::string campaign, coordinator_id;
+  std::uint64_t nonce = 0, problem_hash = 0;
+  std::map<dds_instance_handle_t, Sender> senders;  // writer -> its participant, while matched
+
+  // The participant of the writer of a sample that `reader` took.
+  Sender sender_of(dds_entity_t reader, dds_instance_handle_t writer) {
+    if (const auto it = senders.find(writer); it != senders.end()) return it->second;
+    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, writer);
+    if (!endpoint) return 0;  // gone (its last samples: dispose, unregister)
+    Sender id = endpoint->participant_instance_handle;
+    if (id == 0) {  // not known locally: the participant's GUID prefix
+      std::memcpy(&id, endpoint->participant_key.v, sizeof id);
+      id ^= 1;  // never 0 in practice; 0 means unknown
+    }
+    dds_builtintopic_free_endpoint(endpoint);
+    if (senders.size() > 4096) senders.clear();  // bounded: a peer that creates writers without end
+    senders[writer] = id;
+    return id;
+  }
+
+  std::vector<Sender> matched_senders(dds_entity_t reader) {
+    std::vector<Sender> out;
+    if (reader <= 0) return out;
+    dds_instance_handle_t writers[64];
+    const dds_return_t n = dds_get_matched_publications(reader, writers, 64);
+    for (dds_return_t i = 0; i < n && i < 64; ++i)
+      if (const Sender s = sender_of(reader, writers[i]); s != 0) out.push_back(s);
+    return out;
+  }
 };
 
 Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) {
   auto& e = *e_;
   e.campaign = campaign;
+  std::random_device random;
+  e.nonce = (static_cast<std::uint64_t>(random()) << 32) ^ random();
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  e.coordinator_id = std::string(host) + ":" + std::to_string(getpid()) + ":" + std::to_string(e.nonce);
   try {
     e.participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
     const std::string partition = role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign;
@@ -91,26 +127,38 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
     e.waitset = check(dds_create_waitset(e.participant), "create_waitset");
     e.guard = check(dds_create_guardcondition(e.participant), "create_guardcondition");
     dds_waitset_attach(e.waitset, e.guard, 0);
-    const auto reader = [&](dds_entity_t topic, dds_qos_t* qos) {
+    // Only readers that this role takes from are on the wait set: a reader whose data is never taken
+    // keeps DATA_AVAILABLE set and the wait set would never sleep (an idle evaluator spun at 99 %).
+    const auto reader = [&](dds_entity_t topic, dds_qos_t* qos, bool on_waitset = true) {
       const dds_entity_t r = check(dds_create_reader(e.subscriber, topic, qos, nullptr), "create_reader");
-      dds_set_status_mask(r, DDS_DATA_AVAILABLE_STATUS);
-      dds_waitset_attach(e.waitset, r, r);
+      if (on_waitset) {
+        dds_set_status_mask(r, DDS_DATA_AVAILABLE_STATUS);
+        dds_waitset_attach(e.waitset, r, r);
+      }
       return r;
     };
-    e.status_reader = reader(e.status_topic, status_qos);
+    // Problems: several writers may share the campaign's instance (a foreign one among them): keep
+    // a sample of each.
+    dds_qos_t* problem_qos = dds_create_qos();
+    dds_copy_qos(problem_qos, durable);
+    dds_qset_history(problem_qos, DDS_HISTORY_KEEP_LAST, 8);
     if (role == Role::monitor) {
+      e.status_reader = reader(e.status_topic, status_qos);
       e.progress_reader = reader(e.progress_topic, durable);
     } else if (role == Role::coordinator) {
+      e.status_reader = reader(e.status_topic, status_qos);
       e.progress_writer = check(dds_create_writer(e.publisher, e.progress_topic, durable, nullptr), "create_writer Progress");
       e.problem_writer = check(dds_create_writer(e.publisher, e.problem_topic, durable, nullptr), "create_writer Problem");
       e.assignment_writer = check(dds_create_writer(e.publisher, e.assignment_topic, work, nullptr), "create_writer Assignment");
       e.result_reader = reader(e.result_topic, work);
+      e.problem_reader = reader(e.problem_topic, problem_qos, false);  // polled: another owner of the id
     } else {
       e.result_writer = check(dds_create_writer(e.publisher, e.result_topic, work, nullptr), "create_writer Result");
       e.status_writer = check(dds_create_writer(e.publisher, e.status_topic, status_qos, nullptr), "create_writer EvaluatorStatus");
-      e.problem_reader = reader(e.problem_topic, durable);
+      e.problem_reader = reader(e.problem_topic, problem_qos);
       e.assignment_reader = reader(e.assignment_topic, work);
     }
+    dds_delete_qos(problem_qos);
     dds_delete_qos(durable);
     dds_delete_qos(status_qos);
     dds_delete_qos(work);
@@ -126,13 +174,19 @@ Bus::~Bus() {
   delete e_;
 }
 
+std::uint64_t Bus::nonce() const { return e_->nonce; }
+const std::string& Bus::coordinator_id() const { return e_->coordinator_id; }
+std::uint64_t Bus::published_problem_hash() const { return e_->problem_hash; }
+
 void Bus::publish(const ProblemMessage& m) {
-  srlv_wire_Problem s{c_str(m.campaign), c_str(m.config_text), c_str(m.model_version), m.config_hash};
+  const std::string& coordinator = m.coordinator.empty() ? e_->coordinator_id : m.coordinator;
+  srlv_wire_Problem s{c_str(m.campaign), c_str(m.config_text), c_str(m.model_version), m.config_hash, c_str(coordinator)};
   check(dds_write(e_->problem_writer, &s), "write Problem");
+  e_->problem_hash = m.config_hash;
 }
 
 bool Bus::publish(const AssignmentMessage& m) {
-  srlv_wire_Assignment s{c_str(m.campaign), m.batch, m.index, c_str(m.evaluator), sequence_of(m.x)};
+  srlv_wire_Assignment s{c_str(m.campaign), m.batch, m.index, c_str(m.evaluator), m.problem_hash, e_->nonce, sequence_of(m.x)};
   const dds_return_t rc = dds_write(e_->assignment_writer, &s);
   if (rc == DDS_RETCODE_TIMEOUT) return false;
   check(rc, "write Assignment");
@@ -140,8 +194,8 @@ bool Bus::publish(const AssignmentMessage& m) {
 }
 
 void Bus::publish(const ResultMessage& m) {
-  srlv_wire_Result s{c_str(m.campaign), m.batch,     m.index,           c_str(m.evaluator), sequence_of(m.objectives), m.violation,
-                     m.fitness_case,    m.price_per_flight, m.gtow_kg, m.seconds,          c_str(m.error)};
+  srlv_wire_Result s{c_str(m.campaign), m.batch,     m.index,           c_str(m.evaluator), m.problem_hash, m.owner, sequence_of(m.objectives),
+                     m.violation,       m.fitness_case, m.price_per_flight, m.gtow_kg,   m.seconds,      c_str(m.error)};
   check(dds_write(e_->result_writer, &s), "write Result");
 }
 
@@ -176,32 +230,52 @@ std::uint32_t Bus::matched_assignment_readers() const {
 void Bus::take_results(const std::function<void(ResultMessage&&)>& on) {
   take_all<srlv_wire_Result>(e_->result_reader, [&](const srlv_wire_Result& s, const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    on({str(s.campaign), s.batch, s.index, str(s.evaluator), vector_of(s.objectives), s.violation, s.fitness_case, s.price_per_flight,
-        s.gtow_kg, s.seconds, str(s.error)});
-  });
-}
-
-void Bus::take_statuses(const std::function<void(StatusMessage&&)>& on) {
-  take_all<srlv_wire_EvaluatorStatus>(e_->status_reader, [&](const srlv_wire_EvaluatorStatus& s, const dds_sample_info_t& info) {
-    StatusMessage m{str(s.evaluator), str(s.host), s.pid, s.capacity, s.load, str(s.model_version), str(s.campaign), true};
-    // An invalid sample carries only the key: the instance is gone (disposed or no writer alive).
-    m.alive = info.valid_data && info.instance_state == DDS_IST_ALIVE;
+    ResultMessage m{str(s.campaign), s.batch, s.index, str(s.evaluator), vector_of(s.objectives), s.violation, s.fitness_case, s.price_per_flight,
+                    s.gtow_kg, s.seconds, str(s.error)};
+    m.problem_hash = s.problem_hash;
+    m.owner = s.owner;
+    m.sender = e_->sender_of(e_->result_reader, info.publication_handle);
     on(std::move(m));
   });
 }
 
-std::optional<ProblemMessage> Bus::take_problem() {
-  std::optional<ProblemMessage> out;
-  take_all<srlv_wire_Problem>(e_->problem_reader, [&](const srlv_wire_Problem& s, const dds_sample_info_t& info) {
-    if (info.valid_data) out = ProblemMessage{str(s.campaign), str(s.config_text), str(s.model_version), s.config_hash};
+void Bus::take_statuses(const std::function<void(StatusMessage&&)>& on) {
+  if (e_->status_reader <= 0) return;
+  take_all<srlv_wire_EvaluatorStatus>(e_->status_reader, [&](const srlv_wire_EvaluatorStatus& s, const dds_sample_info_t& info) {
+    StatusMessage m{str(s.evaluator), str(s.host), s.pid, s.capacity, s.load, str(s.model_version), str(s.campaign), true};
+    // An invalid sample carries only the key: the instance is gone (disposed or no writer alive).
+    m.alive = info.valid_data && info.instance_state == DDS_IST_ALIVE;
+    m.sender = e_->sender_of(e_->status_reader, info.publication_handle);
+    on(std::move(m));
   });
-  return out;
 }
+
+void Bus::take_problems(const std::function<void(ProblemMessage&&)>& on) {
+  take_all<srlv_wire_Problem>(e_->problem_reader, [&](const srlv_wire_Problem& s, const dds_sample_info_t& info) {
+    ProblemMessage m{str(s.campaign), {}, {}, 0, {}};  // an invalid sample carries only the key
+    if (info.valid_data) {
+      m.config_text = str(s.config_text);
+      m.model_version = str(s.model_version);
+      m.config_hash = s.config_hash;
+      m.coordinator = str(s.coordinator);
+    }
+    m.alive = info.valid_data && info.instance_state == DDS_IST_ALIVE;
+    m.sender = e_->sender_of(e_->problem_reader, info.publication_handle);
+    on(std::move(m));
+  });
+}
+
+std::vector<Sender> Bus::problem_senders() { return e_->matched_senders(e_->problem_reader); }
+std::vector<Sender> Bus::assignment_senders() { return e_->matched_senders(e_->assignment_reader); }
 
 void Bus::take_assignments(const std::function<void(AssignmentMessage&&)>& on) {
   take_all<srlv_wire_Assignment>(e_->assignment_reader, [&](const srlv_wire_Assignment& s, const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    on({str(s.campaign), s.batch, s.index, str(s.evaluator), vector_of(s.x)});
+    AssignmentMessage m{str(s.campaign), s.batch, s.index, str(s.evaluator), vector_of(s.x)};
+    m.problem_hash = s.problem_hash;
+    m.owner = s.owner;
+    m.sender = e_->sender_of(e_->assignment_reader, info.publication_handle);
+    on(std::move(m));
   });
 }
 

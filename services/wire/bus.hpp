@@ -6,6 +6,13 @@
 // Result RELIABLE + KEEP_ALL; EvaluatorStatus RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1 with
 // AUTOMATIC liveliness (lease 2 s): a killed evaluator's instance goes NOT_ALIVE, and its candidates
 // are assigned again. Every entity lives in the partition "srlv/<campaign>".
+//
+// Who sent what: every message taken carries `sender`, the DDS participant of the writer that wrote it
+// (from the sample's publication handle, not from anything in the payload, which any peer can claim).
+// The coordinator accepts a Result only from the participant whose EvaluatorStatus announced the
+// assignee; an evaluator serves an Assignment only with the Problem of the same participant and hash.
+// Without DDS Security a participant is not authenticated: these rules stop a foreign process from
+// steering a campaign by claiming names, not from impersonating a GUID on the wire.
 
 #include <cstdint>
 #include <functional>
@@ -18,9 +25,15 @@ namespace srlv::wire {
 // The version an evaluator must share with its coordinator.
 std::string model_version();
 
+// A participant on the bus (0: unknown, its writer is no longer matched).
+using Sender = std::uint64_t;
+
 struct ProblemMessage {
   std::string campaign, config_text, model_version;
   std::uint64_t config_hash = 0;
+  std::string coordinator;  // the owner's id (host:pid:nonce)
+  Sender sender = 0;        // taken: the participant that wrote it
+  bool alive = true;        // taken: false when its writer disposed it or went away
 };
 
 struct AssignmentMessage {
@@ -29,6 +42,9 @@ struct AssignmentMessage {
   std::uint32_t index = 0;
   std::string evaluator;
   std::vector<double> x;
+  std::uint64_t problem_hash = 0;  // the Problem's config_hash
+  std::uint64_t owner = 0;         // the coordinator's nonce (set by publish)
+  Sender sender = 0;               // taken: the participant that wrote it
 };
 
 struct ResultMessage {
@@ -41,6 +57,9 @@ struct ResultMessage {
   int fitness_case = 0;
   double price_per_flight = 0, gtow_kg = 0, seconds = 0;
   std::string error;
+  std::uint64_t problem_hash = 0;  // the hash of the Assignment it answers
+  std::uint64_t owner = 0;         // the Assignment's owner nonce
+  Sender sender = 0;               // taken: the participant that wrote it
 };
 
 struct StatusMessage {
@@ -49,6 +68,7 @@ struct StatusMessage {
   std::uint32_t capacity = 0, load = 0;
   std::string model_version, campaign;
   bool alive = true;  // false: the evaluator is gone (disposed, or its liveliness lost)
+  Sender sender = 0;  // taken: the participant that wrote it
 };
 
 struct ProgressMessage {
@@ -71,9 +91,14 @@ class Bus {
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
-  // Coordinator.
+  // This participant's random nonce, and the coordinator id "host:pid:nonce" a Problem carries.
+  std::uint64_t nonce() const;
+  const std::string& coordinator_id() const;
+
+  // Coordinator. A Problem without a coordinator id gets this bus's; its hash is remembered.
   void publish(const ProblemMessage& m);
-  // False when the writer stayed blocked (a dead reader's unacknowledged data fills its history
+  std::uint64_t published_problem_hash() const;  // 0: none published yet
+  // The assignment carries this bus's nonce as its owner. False when the writer stayed blocked (a dead reader's unacknowledged data fills its history
   // until the reader's lease ends): the caller tries again later.
   bool publish(const AssignmentMessage& m);
   void take_results(const std::function<void(ResultMessage&&)>& on_result);
@@ -81,11 +106,17 @@ class Bus {
   // Monitor.
   void take_progress(const std::function<void(ProgressMessage&&)>& on_progress);
   std::uint32_t matched_assignment_readers() const;  // evaluators that will see an assignment written now
+  // Problems of this campaign written by any participant (this one's own included); not on the wait
+  // set, so the coordinator polls it (another live owner of the campaign id).
+  void take_problems(const std::function<void(ProblemMessage&&)>& on_problem);
   // Both.
   void take_statuses(const std::function<void(StatusMessage&&)>& on_status);
-  // Evaluator.
-  std::optional<ProblemMessage> take_problem();
+  // Evaluator: every problem (a live one, or one whose writer went: alive false) and assignment.
+  // take_problems (above)
   void take_assignments(const std::function<void(AssignmentMessage&&)>& on_assignment);
+  // The participants that have a Problem / an Assignment writer matched now (the live owners).
+  std::vector<Sender> problem_senders();
+  std::vector<Sender> assignment_senders();
   void publish(const ResultMessage& m);
   void publish(const StatusMessage& m);
 

@@ -1,7 +1,7 @@
 // Fault injection over real Cyclone DDS (two participants in this process, loopback config, a
 // test-unique domain): a peer that answers the coordinator's assignments with strays (another
-// campaign, another batch, an unknown index), duplicates and non-finite values before the true
-// result. The coordinator drops all of them and returns the true fitness, in order.
+// campaign, another batch, an unknown index, another problem hash, another owner nonce), duplicates
+// and non-finite values before the true result. The coordinator drops all of them and returns the true fitness, in order.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -33,6 +33,14 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
         if (a.evaluator != id) return;
         const double f = a.x[0] * a.x[0];  // the "true" fitness
         wire::ResultMessage r{campaign, a.batch, a.index, id, {f}, 0, 4, 0, 0, 0, {}};
+        r.problem_hash = a.problem_hash;
+        r.owner = a.owner;
+        auto other_problem = r;
+        other_problem.problem_hash ^= 1;
+        peer.publish(other_problem);  // of another problem: rejected
+        auto other_owner = r;
+        other_owner.owner ^= 1;
+        peer.publish(other_owner);  // an assignment of another coordinator of the id: rejected
         auto stray = r;
         stray.campaign = "another";
         peer.publish(stray);
@@ -62,6 +70,7 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
   EXPECT_EQ(f[1].objectives.front(), 4.0);
   EXPECT_EQ(f[2].objectives.front(), 9.0);
   EXPECT_GE(dds.dropped_results(), 3 * 4);  // at least the strays and the non-finite ones
+  EXPECT_GE(dds.rejected_results(), 3 * 2);  // another problem hash, another owner
 }
 
 }  // namespace

@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""The service under attack (issue 14, section 1, without DDS Security), on real processes over
+Cyclone DDS on loopback, each run on its own domain: srlv-coordinator, one srlv-evaluator and a
+hostile participant (hostile_peer) on the campaign's partition.
+- forged Results (fitness -1e300, claiming the assignee's id, hash and owner) are rejected: the
+  optimum is the undisturbed one, and the coordinator logs the rejections;
+- a fake Problem (other payload, the real hash and version) published mid-campaign is kept apart by
+  the evaluator: the optimum is the undisturbed one;
+- a ghost evaluator announcing capacity 4294967295 (clamped, no bad_alloc) that never answers trips
+  the circuit breaker once: the campaign ends with the undisturbed optimum, delayed by about one
+  result deadline, not one per generation;
+- a second srlv-coordinator with the same --campaign id as a live one exits 2 within seconds, and
+  the first campaign still ends with the undisturbed optimum.
+Usage: dds_hostile_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR"""
+import json, os, random, re, subprocess, sys, tempfile, time
+
+coordinator, evaluator, hostile, examples, deploy = sys.argv[1:6]
+env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
+failures = []
+work = tempfile.mkdtemp(prefix='dds-hostile-')
+used_domains = set()
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+def domain():
+    while True:
+        d = random.randint(20, 220)
+        if d not in used_domains:
+            used_domains.add(d)
+            return str(d)
+
+DEADLINE_S = 1.0
+base = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
+base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 10 generations: 25 seed: 5 migration_interval: 5 }', base, count=1)
+base = re.sub(r'reuse_optimizer \{[^}]*\}', 'reuse_optimizer { algorithm: "IHS" memory_size: 10 improvisations: 16 batch: 8 }', base)
+base += f'\nservice {{ result_deadline_s: {DEADLINE_S} evaluator_wait_s: 60 }}\n'
+problem = os.path.join(work, 'problem.pbtxt')
+open(problem, 'w').write(base)
+# The fake: the same problem for a 5000 kg payload.
+fake = re.sub(r'payload_mass_kg: *[0-9.eE+-]+', 'payload_mass_kg: 5000', base)
+check(fake != base, 'the fake problem does not differ from the real one (no payload_mass_kg field?)')
+fake_path = os.path.join(work, 'fake.pbtxt')
+open(fake_path, 'w').write(fake)
+
+def popen(args):
+    return subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+def run(name, attack=None, attack_first=False, capacity='4'):
+    """A campaign of srlv-coordinator with one srlv-evaluator, and optionally a hostile peer."""
+    d, campaign, out = domain(), f'{name}-{os.getpid()}', os.path.join(work, name)
+    peer = None
+    if attack:
+        peer = popen([hostile, attack, '--domain', d, '--campaign', campaign, '--seconds', '120', '--capacity', capacity,
+                      '--config', fake_path])
+        if attack_first:
+            time.sleep(1.5)  # the ghost is discovered first and gets the first batch
+    started = time.time()
+    c = popen([coordinator, '--config', problem, '--out', out, '--campaign', campaign, '--domain', d, '--quiet'])
+    e = popen([evaluator, '--campaign', campaign, '--domain', d, '--threads', '1'])
+    try:
+        c_out, c_err = c.communicate(timeout=240)
+    except subprocess.TimeoutExpired:
+        c.kill()
+        c_out, c_err = c.communicate()
+        check(False, f'{name}: the coordinator hung')
+    elapsed = time.time() - started
+    e.terminate()
+    e_out, e_err = e.communicate(timeout=30)
+    peer_out = ''
+    if peer:
+        peer.terminate()
+        peer_out, _ = peer.communicate(timeout=30)
+    check(c.returncode == 0, f'{name}: srlv-coordinator exited {c.returncode}: {c_err[-600:]}')
+    check(e.returncode == 0, f'{name}: srlv-evaluator exited {e.returncode}: {e_err[-300:]}')
+    result = json.load(open(os.path.join(out, 'optimum.json'))) if c.returncode == 0 else None
+    return result, elapsed, c_out + c_err, e_out + e_err, peer_out
+
+reference, reference_s, _, _, _ = run('reference')
+check(reference is not None, 'the undisturbed campaign failed')
+
+forged, _, c_log, _, peer_log = run('forged', 'forge')
+m = re.search(r'forged (\d+)', peer_log)
+check(m and int(m.group(1)) > 0, f'the forger sent no result ({peer_log!r}): the test would pass vacuously')
+check('rejected a result' in c_log, 'the coordinator logged no rejected result')
+
+faked, _, _, e_log, peer_log = run('fake-problem', 'problem')
+check('problems 1' in peer_log, f'the fake problem was not published ({peer_log!r}): the test would pass vacuously')
+check('a second participant publishes a problem' in e_log, 'the evaluator did not see the fake problem')
+
+ghost, ghost_s, c_log, _, peer_log = run('ghost', 'ghost', attack_first=True, capacity='4294967295')
+m = re.search(r'ghost assignments (\d+)', peer_log)
+check(m and int(m.group(1)) > 0, f'the ghost got no assignment ({peer_log!r}): the test would pass vacuously')
+trips = c_log.count(f'missed the {int(DEADLINE_S * 1000)} ms deadline')
+check(trips == 1, f'the ghost tripped the breaker {trips} times, not once')
+# One deadline (and the 1.5 s head start's discovery) at most, not one per generation (25 here).
+check(ghost_s - reference_s < 3 * DEADLINE_S + 4, f'the ghost stalled the campaign: {ghost_s:.1f} s against {reference_s:.1f} s')
+
+# Two coordinators of one campaign id: the second refuses (exit 2), the first is undisturbed.
+d, campaign = domain(), f'shared-{os.getpid()}'
+first = popen([coordinator, '--config', problem, '--out', os.path.join(work, 'first'), '--campaign', campaign, '--domain', d, '--quiet'])
+e = popen([evaluator, '--campaign', campaign, '--domain', d, '--threads', '1'])
+time.sleep(2.0)
+t0 = time.time()
+second = subprocess.run([coordinator, '--config', problem, '--out', os.path.join(work, 'second'), '--campaign', campaign, '--domain', d,
+                         '--quiet'], env=env, capture_output=True, text=True, timeout=60)
+check(second.returncode == 2, f'a second coordinator of a live campaign id exited {second.returncode}, not 2: {second.stderr[-300:]}')
+check(time.time() - t0 < 15, 'the second coordinator took more than 15 s to refuse')
+check('owned by a live coordinator' in second.stderr, f'the refusal does not say why: {second.stderr[-300:]}')
+_, first_err = first.communicate(timeout=240)
+e.terminate()
+e.communicate(timeout=30)
+check(first.returncode == 0, f'the first coordinator exited {first.returncode}: {first_err[-300:]}')
+shared = json.load(open(os.path.join(work, 'first', 'optimum.json'))) if first.returncode == 0 else None
+
+if reference:
+    for name, result in [('forged results', forged), ('a fake problem', faked), ('a ghost evaluator', ghost), ('a second coordinator', shared)]:
+        if result:
+            check(result['design_vector'] == reference['design_vector'], f'{name}: a different optimum than undisturbed')
+            check(result['fitness'] == reference['fitness'], f'{name}: fitness {result["fitness"]}, undisturbed {reference["fitness"]}')
+print(f'undisturbed {reference_s:.1f} s, with the ghost {ghost_s:.1f} s')
+for f in failures:
+    print('FAIL:', f)
+print(f'{len(failures)} failure(s)')
+sys.exit(1 if failures else 0)

@@ -1,0 +1,104 @@
+// A hostile participant for the integration tests (tests/integration/dds_hostile_test.py): a
+// foreign process on a campaign's DDS domain and partition that tries to steer it.
+//   hostile_peer MODE --domain D --campaign C --seconds S [--capacity N] [--config FILE]
+// Modes:
+//   forge    answers every assignment it sees (to any evaluator) with a Result that claims the
+//            assignee's id, the assignment's problem hash and owner, and a fitness of -1e300;
+//   problem  publishes a fake Problem for the campaign (FILE's text) with the real problem's hash
+//            and model version, copied from the real Problem, as soon as it sees it;
+//   ghost    announces an evaluator of capacity N (default 4) and never answers.
+// Prints what it did on stdout ("forged N", "problems N", "ghost assignments N") and exits 0 after S seconds.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "bus.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+void on_signal(int) { stop_requested = true; }
+
+std::string arg(int argc, char** argv, const std::string& name, const std::string& fallback) {
+  for (int i = 2; i + 1 < argc; ++i)
+    if (argv[i] == name) return argv[i + 1];
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace srlv;
+  if (argc < 2) {
+    std::cerr << "usage: hostile_peer forge|problem|ghost --domain D --campaign C --seconds S [--capacity N] [--config FILE]\n";
+    return 2;
+  }
+  const std::string mode = argv[1];
+  const int domain = std::stoi(arg(argc, argv, "--domain", "0"));
+  const std::string campaign = arg(argc, argv, "--campaign", "");
+  const double seconds = std::stod(arg(argc, argv, "--seconds", "10"));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
+  long count = 0;
+  std::signal(SIGTERM, on_signal);  // the test ends it: it reports what it did, then exits
+  const auto running = [&] { return !stop_requested && std::chrono::steady_clock::now() < until; };
+  if (mode == "forge" || mode == "ghost") {
+    wire::Bus bus(domain, campaign, wire::Role::evaluator);
+    const std::string id = "ghost:" + std::to_string(getpid());
+    wire::StatusMessage status{id, "ghost", getpid(), static_cast<std::uint32_t>(std::stoul(arg(argc, argv, "--capacity", "4"))), 0,
+                               wire::model_version(), campaign, true};
+    auto heartbeat = std::chrono::steady_clock::now();
+    if (mode == "ghost") bus.publish(status);
+    while (running()) {
+      bus.wait(50);
+      bus.take_problems([](wire::ProblemMessage&&) {});
+      bus.take_assignments([&](wire::AssignmentMessage&& a) {
+        if (mode == "ghost") {
+          count += a.evaluator == id;
+          return;
+        }
+        wire::ResultMessage r{a.campaign, a.batch, a.index, a.evaluator, {-1e300}, 0, 4, 1, 1, 0, {}};
+        r.problem_hash = a.problem_hash;
+        r.owner = a.owner;
+        bus.publish(r);
+        ++count;
+      });
+      if (mode == "ghost" && std::chrono::steady_clock::now() - heartbeat > std::chrono::milliseconds(500)) {
+        bus.publish(status);
+        heartbeat = std::chrono::steady_clock::now();
+      }
+    }
+    std::cout << (mode == "ghost" ? "ghost assignments " : "forged ") << count << std::endl;
+    return 0;
+  }
+  if (mode == "problem") {
+    std::ifstream in(arg(argc, argv, "--config", ""));
+    std::stringstream text;
+    text << in.rdbuf();
+    wire::Bus bus(domain, campaign, wire::Role::coordinator);
+    bool published = false;
+    while (running()) {
+      bus.take_problems([&](wire::ProblemMessage&& p) {
+        if (published || !p.alive || p.coordinator == bus.coordinator_id()) return;
+        // The real problem's hash and version, another payload: the strongest fake without keys.
+        bus.publish(wire::ProblemMessage{campaign, text.str(), p.model_version, p.config_hash, p.coordinator});
+        published = true;
+        ++count;
+      });
+      bus.take_results([](wire::ResultMessage&&) {});
+      bus.take_statuses([](wire::StatusMessage&&) {});
+      bus.wait(50);
+    }
+    std::cout << "problems " << count << std::endl;
+    return 0;
+  }
+  std::cerr << "hostile_peer: unknown mode " << mode << '\n';
+  return 2;
+}
