@@ -101,5 +101,23 @@ TEST(Earth, LaunchAzimuthFromInclination) {
   EXPECT_TRUE(std::isnan(launch_azimuth_rad(earth, deg_to_rad(62.93), deg_to_rad(20.0), 7560)));
 }
 
+TEST(Earth, InertialAzimuthInvertsTheLaunchAzimuth) {
+  // From a target inclination to the ground azimuth and back: the inertial azimuth beta of that
+  // ground azimuth satisfies the spherical-trigonometry relation cos i = cos(lat) sin(beta), for
+  // prograde and retrograde targets; on a non-rotating Earth the two azimuths are equal.
+  const EarthModel earth;
+  for (const double latitude_deg : {0.0, 28.61, 45.0, 62.93}) {
+    for (const double inclination_deg : {65.0, 80.0, 98.0, 110.0}) {  // all reachable from 62.93 deg
+      const double lat = deg_to_rad(latitude_deg), inc = deg_to_rad(inclination_deg);
+      const double ground = launch_azimuth_rad(earth, lat, inc, 7600);
+      const double inertial = inertial_azimuth_rad(earth, lat, ground, 7600);
+      EXPECT_NEAR(std::cos(lat) * std::sin(inertial), std::cos(inc), 1e-12) << latitude_deg << " " << inclination_deg;
+    }
+  }
+  EarthModel still;
+  still.rotation_rate_radps = 0;
+  EXPECT_NEAR(inertial_azimuth_rad(still, deg_to_rad(40), deg_to_rad(33), 7800), deg_to_rad(33), 1e-12);
+}
+
 }  // namespace
 }  // namespace srlv

@@ -64,4 +64,14 @@ double launch_azimuth_rad(const EarthModel& earth, double latitude_rad, double i
   return std::atan2(east, north);
 }
 
+double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps) {
+  const double surface_speed_mps = earth.rotation_rate_radps * earth.radius_m * std::cos(latitude_rad);
+  // The relative speed along the ground azimuth that, with the surface speed, makes orbital_speed_mps.
+  const double along_east = std::sin(ground_azimuth_rad), along_north = std::cos(ground_azimuth_rad);
+  // |u a + s e| = V  =>  u^2 + 2 u s a_e + s^2 - V^2 = 0
+  const double b = surface_speed_mps * along_east;
+  const double u = -b + std::sqrt(b * b - surface_speed_mps * surface_speed_mps + orbital_speed_mps * orbital_speed_mps);
+  return std::atan2(u * along_east + surface_speed_mps, u * along_north);
+}
+
 }  // namespace srlv

@@ -1,8 +1,8 @@
 // The ascent (thesis section 4.1): each stage burns its ascent propellant along its pitch program,
 // the first stage throttled between two altitudes, then coasts and separates; the fairing goes at its
 // jettison time; the top stage cuts off when its osculating orbit has the target's semi-major axis
-// (or burns out). The thrust stays in the inertial plane through the launch point and the launch
-// azimuth, pitched from the local horizontal.
+// (or burns out). The thrust is pitched from the local horizontal toward the inertial plane that the
+// launch azimuth defines (GuidancePlane, propagate.hpp).
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
@@ -244,16 +244,6 @@ OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const Or
   std::string reason = misses.front();
   for (std::size_t i = 1; i < misses.size(); ++i) reason += "; " + misses[i];
   return {false, reason};
-}
-
-double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps) {
-  const double surface_speed_mps = earth.rotation_rate_radps * earth.radius_m * std::cos(latitude_rad);
-  // The relative speed along the ground azimuth that, with the surface speed, makes orbital_speed_mps.
-  const double along_east = std::sin(ground_azimuth_rad), along_north = std::cos(ground_azimuth_rad);
-  // |u a + s e| = V  =>  u^2 + 2 u s a_e + s^2 - V^2 = 0
-  const double b = surface_speed_mps * along_east;
-  const double u = -b + std::sqrt(b * b - surface_speed_mps * surface_speed_mps + orbital_speed_mps * orbital_speed_mps);
-  return std::atan2(u * along_east + surface_speed_mps, u * along_north);
 }
 
 }  // namespace srlv

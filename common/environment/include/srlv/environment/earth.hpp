@@ -51,4 +51,9 @@ double great_circle_distance_m(const EarthModel& earth, double lat1_rad, double 
 // cannot be reached directly (|cos i| > cos lat).
 double launch_azimuth_rad(const EarthModel& earth, double latitude_rad, double inclination_rad, double orbital_speed_mps);
 
+// The inverse: the inertial azimuth (clockwise from north) of a ground-relative launch azimuth, for
+// a vehicle that ends at orbital_speed_mps: the surface speed at the latitude added to a relative
+// velocity along the ground azimuth, the sum of magnitude orbital_speed_mps.
+double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps);
+
 }  // namespace srlv

@@ -218,11 +218,6 @@ struct OrbitCheck {
 };
 OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit);
 
-// The inertial launch azimuth (clockwise from north) of a ground-relative azimuth, for a vehicle
-// that ends at orbital_speed_mps: the Earth's surface speed at the latitude is added to a relative
-// velocity along the ground azimuth (the inverse of launch_azimuth_rad of environment/earth.hpp).
-double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps);
-
 AscentResult simulate_ascent(const Vehicle& vehicle, const Mission& mission, const FlightSettings& settings);
 
 DescentResult simulate_return(const Vehicle& vehicle, const Mission& mission, const AscentResult& ascent,
