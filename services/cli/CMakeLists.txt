@@ -1,8 +1,13 @@
-# The command-line front end, as a library shared by `srlv` and `srlv-coordinator`.
-add_library(srlv_cli STATIC commands.cpp load.cpp evaluation.cpp vehicle_report.cpp cost_report.cpp cost_command.cpp simulate_command.cpp
-            optimize_command.cpp vehicle_command.cpp validate_command.cpp text_table.cpp)
+# A fixed design's reports (vehicle, cost, flight) from its config: the commands print them, the
+# campaign library (services/coordinator) writes them into a results folder.
+add_library(srlv_reports STATIC load.cpp evaluation.cpp vehicle_report.cpp cost_report.cpp flight_report.cpp text_table.cpp)
+target_include_directories(srlv_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(srlv_reports PUBLIC srlv_config srlv_validation nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
+
+# The command-line front end: argument parsing and printing of the subcommands.
+add_library(srlv_cli STATIC commands.cpp cost_command.cpp simulate_command.cpp optimize_command.cpp vehicle_command.cpp validate_command.cpp)
 target_include_directories(srlv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(srlv_cli PUBLIC srlv_config srlv_validation srlv_problem srlv_coordinator CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(srlv_cli PUBLIC srlv_reports srlv_problem srlv_campaign CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE srlv_warnings)
 
 add_executable(srlv main.cpp)

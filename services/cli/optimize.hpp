@@ -1,7 +1,8 @@
 #pragma once
-// A campaign: the two optimisation loops, their evaluators (threads, spawned evaluator processes,
-// or evaluators started elsewhere), checkpoints, results. `srlv optimize` and `srlv-coordinator`.
+// `srlv optimize`: the arguments of a campaign, and its run through the campaign library
+// (services/coordinator/campaign.hpp), printing its progress and summary.
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,11 +19,12 @@ struct OptimizeOptions {
   std::optional<int> generations;
   std::string resume_dir;  // continue the campaign whose checkpoint is there
   bool quiet = false;
-  std::string campaign;              // DDS campaign id (partition); empty: host-pid-seed
-  bool external_evaluators = false;  // evaluators started elsewhere (a cluster's scheduler)
 };
 
 // Runs the campaign; returns the exit status. Bad input throws ConfigError.
 int run_optimize(const OptimizeOptions& options);
+
+// Stops campaigns after their current generation on SIGINT and SIGTERM (Ctrl-C).
+const std::atomic<bool>& interrupt_on_signals();
 
 }  // namespace srlv::cli

@@ -1,452 +1,49 @@
-// srlv optimize --config FILE --out DIR [--evaluators N] [--seed S] [--generations G]: a campaign in
-// one process. The first loop (thesis section 6.2.1) searches the vehicle and its ascent with the
-// island-model differential evolution; the second (section 6.2.2), for a reusable design with free
-// return parameters, searches the first stage's return with the improved harmony search. Batches
-// are evaluated on a pool of threads (until the distributed service lands, --evaluators N is the
-// number of threads; 0 or absent: one per core). DIR receives the generations, the optimum and its
-// vehicle, cost and flight reports.
-#include <fmt/format.h>
-#include <google/protobuf/text_format.h>
-
-#include <unistd.h>
-
-#include <atomic>
-#include <chrono>
+// srlv optimize --config FILE --out DIR [--evaluators N] [--seed S] [--generations G] [--resume DIR]:
+// a campaign (services/coordinator/campaign.hpp) with its evaluators started here: N evaluator
+// processes on loopback DDS (default one per core; 0: a pool of threads in this process). This file
+// parses the arguments and prints; the campaign library does the rest.
 #include <csignal>
-#include <cstdlib>
-#include <sstream>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
-#include <thread>
 
+#include "campaign.hpp"
 #include "commands.hpp"
 #include "optimize.hpp"
-#include "evaluation.hpp"
-#include "flight_report.hpp"
-#include "load.hpp"
-#include "srlv/checkpoint.pb.h"
-#include "srlv/optimization/archipelago.hpp"
-#include "srlv/optimization/harmony_search.hpp"
-#include "srlv/optimization/thread_evaluator.hpp"
-#include "srlv/problem/launcher_problem.hpp"
-#include "srlv/problem/reuse_problem.hpp"
-#include "bus.hpp"
-#include "campaign_evaluators.hpp"
-#include "vehicle_report.hpp"
 
 namespace srlv::cli {
 namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-
-std::vector<double> island_best(const optim::Archipelago& a) {
-  std::vector<double> out;
-  for (const auto& island : a.islands()) out.push_back(island.best().front().f.objectives.front());
-  return out;
-}
-
-checkpoint::Member member_message(const optim::Member& m) {
-  checkpoint::Member out;
-  for (double v : m.x) out.add_x(v);
-  for (double v : m.f.objectives) out.add_objectives(v);
-  out.set_violation(m.f.violation);
-  return out;
-}
-
-optim::Member member_of(const checkpoint::Member& m) {
-  return {{m.x().begin(), m.x().end()}, {{m.objectives().begin(), m.objectives().end()}, m.violation()}};
-}
-
-void write_checkpoint(const fs::path& dir, const optim::Archipelago& a, std::uint64_t hash, std::uint64_t seed, std::uint64_t csv_bytes,
-                      double elapsed_s) {
-  checkpoint::Checkpoint c;
-  c.set_config_hash(hash);
-  c.set_seed(seed);
-  const auto state = a.state();
-  c.set_generation(state.generation);
-  c.mutable_progress()->set_last_improvement(state.last_improvement);
-  c.mutable_progress()->set_best_objective(state.best_objective);
-  for (const auto& island : state.islands) {
-    auto* i = c.add_islands();
-    for (const auto& m : island.population) *i->add_population() = member_message(m);
-    for (double v : island.F) i->add_f(v);
-    for (double v : island.CR) i->add_cr(v);
-    i->set_random_state(island.random_state);
-    i->set_generation(island.generation);
-    i->set_evaluations(island.evaluations);
-    i->mutable_progress()->set_last_improvement(island.last_improvement);
-    i->mutable_progress()->set_best_objective(island.best_objective);
-  }
-  c.set_generations_csv_bytes(csv_bytes);
-  c.set_elapsed_s(elapsed_s);
-  // Written beside, then renamed: a kill at any moment leaves the last complete checkpoint.
-  const fs::path tmp = dir / "checkpoint.pb.tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f || !c.SerializeToOstream(&f)) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, dir / "checkpoint.pb");
-}
-
-optim::Archipelago::State state_of(const checkpoint::Checkpoint& c) {
-  optim::Archipelago::State s{{}, c.generation(), c.progress().last_improvement(), c.progress().best_objective()};
-  for (const auto& i : c.islands()) {
-    optim::DeState d;
-    for (const auto& m : i.population()) d.population.push_back(member_of(m));
-    d.F.assign(i.f().begin(), i.f().end());
-    d.CR.assign(i.cr().begin(), i.cr().end());
-    d.random_state = i.random_state();
-    d.generation = i.generation();
-    d.evaluations = i.evaluations();
-    d.last_improvement = i.progress().last_improvement();
-    d.best_objective = i.progress().best_objective();
-    s.islands.push_back(std::move(d));
-  }
-  return s;
-}
-
-optim::ArchipelagoSettings archipelago_settings(const config::Document& doc, const OptimizeOptions& o) {
-  const auto& c = doc.config().optimizer();
-  if (c.has_algorithm() && c.algorithm() != "DE") doc.fail({{"optimizer"}, {"algorithm"}}, "only DE (differential evolution) drives the first loop");
-  optim::ArchipelagoSettings s;
-  s.islands = c.has_islands() ? c.islands() : 4;
-  s.migration_interval = c.has_migration_interval() ? c.migration_interval() : 10;
-  s.topology = c.topology() == config::FULLY_CONNECTED ? optim::Topology::fully_connected : optim::Topology::ring;
-  s.island.population = c.has_population() ? c.population() : 20;
-  s.island.variant = !c.has_variant() || c.variant() == config::JDE ? optim::DeVariant::jde
-                     : c.variant() == config::BEST_1_BIN          ? optim::DeVariant::best_1_bin
-                     : c.variant() == config::CURRENT_TO_BEST_1_BIN ? optim::DeVariant::current_to_best_1_bin
-                                                                   : optim::DeVariant::rand_1_bin;
-  if (c.has_f()) s.island.F = c.f();
-  if (c.has_cr()) s.island.CR = c.cr();
-  s.island.seed = o.seed.value_or(c.has_seed() ? c.seed() : 1);
-  s.stop.generations = o.generations.value_or(c.has_generations() ? c.generations() : 100);
-  s.stop.evaluations = c.max_evaluations();
-  s.stop.stagnation_generations = c.stagnation_generations();
-  if (c.has_target_fitness()) s.stop.target_fitness = c.target_fitness();
-  if (s.islands < 1) doc.fail({{"optimizer"}, {"islands"}}, "must be at least 1");
-  if (s.island.population < 5) doc.fail({{"optimizer"}, {"population"}}, "must be at least 5");
-  if (s.stop.generations < 1) doc.fail({{"optimizer"}, {"generations"}}, "must be at least 1");
-  if (!(s.island.F > 0 && s.island.F <= 2)) doc.fail({{"optimizer"}, {"F"}}, "must be in (0, 2]");
-  if (!(s.island.CR >= 0 && s.island.CR <= 1)) doc.fail({{"optimizer"}, {"CR"}}, "must be in [0, 1]");
-  return s;
-}
-
-optim::IhsSettings harmony_settings(const config::Document& doc, std::uint64_t seed) {
-  const auto& c = doc.config().reuse_optimizer();
-  if (c.has_algorithm() && c.algorithm() != "IHS") doc.fail({{"reuse_optimizer"}, {"algorithm"}}, "only IHS (improved harmony search) drives the second loop");
-  optim::IhsSettings s;
-  if (c.has_memory_size()) s.memory_size = c.memory_size();
-  s.improvisations = c.has_improvisations() ? c.improvisations() : 2000;
-  if (c.has_batch()) s.batch = c.batch();
-  if (c.has_hmcr()) s.hmcr = c.hmcr();
-  if (c.has_par_min()) s.par_min = c.par_min();
-  if (c.has_par_max()) s.par_max = c.par_max();
-  if (c.has_bw_min()) s.bw_min = c.bw_min();
-  if (c.has_bw_max()) s.bw_max = c.bw_max();
-  s.seed = c.has_seed() ? c.seed() : seed;
-  return s;
-}
-
-// A loopback-only Cyclone DDS configuration (deploy/cyclonedds/loopback.xml), used when
-// CYCLONEDDS_URI is not set: a local campaign keeps its traffic on 127.0.0.1.
-constexpr const char* kLoopbackConfig =
-    "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
-    "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
-    "<MaxAutoParticipantIndex>60</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
-    "<LeaseDuration>3s</LeaseDuration></Discovery></Domain></CycloneDDS>";
-
 std::atomic<bool> interrupted{false};
 void on_interrupt(int) { interrupted = true; }
 
-std::string host_name() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// An executable installed beside this one (build/bin).
-std::string sibling_executable(const std::string& name) {
-  return (fs::read_symlink("/proc/self/exe").parent_path() / name).string();
-}
-
-std::string duration_text(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  f << text;
-}
-
 }  // namespace
 
-int run_optimize(const OptimizeOptions& o) {
+const std::atomic<bool>& interrupt_on_signals() {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  const auto doc = load_config(o.config_path);
-  const auto settings = archipelago_settings(*doc, o);
-  const problem::LauncherProblem launcher(*doc, problem::launcher_settings_of(*doc));
-  const auto& space = launcher.space();
-  if (space.size() == 0) doc->fail({{"stage"}}, "has no free parameter ({ min: .. max: .. }): nothing to optimise; use srlv simulate");
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = o.threads > 0 ? o.threads : cores;
-  const int processes = o.evaluators < 0 ? static_cast<int>(cores) : o.evaluators;
-  const fs::path out(o.resume_dir.empty() ? o.out_dir : o.resume_dir);
-  if (out.empty()) throw config::ConfigError(o.config_path, 0, "--out", "srlv optimize needs --out DIR (or --resume DIR)");
-  fs::create_directories(out);
-  const std::string config_text = read_text(o.config_path);
-  const std::uint64_t config_hash = std::hash<std::string>{}(config_text);
+  return interrupted;
+}
 
-  // The evaluators: threads of this process, or evaluator processes on loopback DDS (one
-  // partition per campaign), started here and stopped with the campaign.
-  std::unique_ptr<wire::Bus> bus;
-  std::unique_ptr<coordinator::EvaluatorProcesses> workers;
-  std::unique_ptr<coordinator::CampaignEvaluator> campaign_evaluator;
-  const std::string campaign = o.campaign.empty() ? fmt::format("{}-{}-{}", host_name(), getpid(), settings.island.seed) : o.campaign;
-  if (processes == 0) {
-    campaign_evaluator = std::make_unique<coordinator::ThreadCampaignEvaluator>(launcher, threads);
-  } else {
-    if (!std::getenv("CYCLONEDDS_URI")) setenv("CYCLONEDDS_URI", kLoopbackConfig, 1);  // inherited by the evaluators
-    bus = std::make_unique<wire::Bus>(o.domain, campaign, wire::Role::coordinator);
-    bus->publish(wire::ProblemMessage{campaign, config_text, wire::model_version(), config_hash});
-    if (!o.external_evaluators)
-      workers = std::make_unique<coordinator::EvaluatorProcesses>(sibling_executable("srlv-evaluator"), processes, o.domain, campaign);
-    else if (!o.quiet)
-      std::cerr << fmt::format("campaign {} on DDS domain {}: waiting for evaluators (srlv-evaluator --campaign {} --domain {})\n", campaign,
-                               o.domain, campaign, o.domain);
-    coordinator::DdsSettings dds_settings;
-    if (o.external_evaluators) dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
-    const auto& service = doc->config().service();
-    const auto seconds = [&](std::string_view field, double value) {
-      if (!(value > 0)) doc->fail({{"service"}, {field}}, "must be positive");
-      return std::chrono::milliseconds(static_cast<long>(value * 1000));
-    };
-    if (service.has_result_deadline_s()) dds_settings.result_deadline = seconds("result_deadline_s", service.result_deadline_s());
-    if (service.has_evaluator_wait_s()) dds_settings.evaluator_wait = seconds("evaluator_wait_s", service.evaluator_wait_s());
-    campaign_evaluator = std::make_unique<coordinator::DdsCampaignEvaluator>(*bus, campaign, dds_settings);
-  }
-  auto& evaluator = *campaign_evaluator;
-
-  // First loop: the vehicle and its ascent.
-  optim::Archipelago archipelago(space.bounds(), settings);
-  double elapsed_before_s = 0;
-  std::ofstream generations;
-  if (!o.resume_dir.empty()) {
-    checkpoint::Checkpoint c;
-    std::ifstream f(out / "checkpoint.pb", std::ios::binary);
-    if (!f || !c.ParseFromIstream(&f)) throw config::ConfigError((out / "checkpoint.pb").string(), 0, "--resume", "no readable checkpoint");
-    if (c.config_hash() != config_hash || c.seed() != settings.island.seed)
-      throw config::ConfigError(o.config_path, 0, "--resume", "the checkpoint is of another config or seed");
-    try {
-      archipelago.restore(state_of(c));
-    } catch (const std::invalid_argument& e) {
-      throw config::ConfigError(o.config_path, 0, "--resume", e.what());
-    }
-    fs::resize_file(out / "generations.csv", c.generations_csv_bytes());
-    generations.open(out / "generations.csv", std::ios::app);
-    elapsed_before_s = c.elapsed_s();
-    if (!o.quiet) std::cerr << fmt::format("resuming at generation {} of {}\n", archipelago.generation(), settings.stop.generations);
-  } else {
-    generations.open(out / "generations.csv");
-    generations << "generation,island,member,fitness,violation,case";
-    for (const auto& n : space.names()) generations << ',' << n;
-    generations << '\n';
-  }
-  const auto started = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(elapsed_before_s));
-  checkpoint::ResultArchive archive;
-  archive.set_config_text(config_text);
-  archive.set_seed(settings.island.seed);
-  for (const auto& n : space.names()) archive.add_parameter_names(n);
-  double best_price = 0;
-  optim::Vector best_x;
-  problem::Evaluation best_eval;
-  while (!archipelago.done() && !interrupted) {
-    const auto batch = archipelago.ask();
-    const auto fitness = evaluator.evaluate(batch);
-    archipelago.tell(fitness);
-    int feasible = 0;
-    for (const auto& e : evaluator.last()) feasible += e.fitness_case == problem::FitnessCase::orbit_reached;
-    for (std::size_t k = 0; k < archipelago.islands().size(); ++k) {
-      const auto& population = archipelago.islands()[k].population();
-      for (std::size_t m = 0; m < population.size(); ++m) {
-        const auto& member = population[m];
-        generations << archipelago.generation() << ',' << k + 1 << ',' << m + 1 << ',' << fmt::format("{:.10g}", member.f.objectives.front())
-                    << ',' << member.f.violation << ',';
-        generations << problem::launcher_case_of(member.f, launcher.settings());
-        for (double v : member.x) generations << ',' << fmt::format("{:.10g}", v);
-        generations << '\n';
-      }
-    }
-    auto* record = archive.add_generations();
-    record->set_generation(archipelago.generation());
-    for (const auto& island : archipelago.islands()) {
-      auto* i = record->add_islands();
-      for (const auto& m : island.population()) *i->add_population() = member_message(m);
-      i->set_generation(island.generation());
-      i->set_evaluations(island.evaluations());
-    }
-    generations.flush();
-    write_checkpoint(out, archipelago, config_hash, settings.island.seed, static_cast<std::uint64_t>(generations.tellp()),
-                     std::chrono::duration<double>(Clock::now() - started).count());
-    const auto best = archipelago.best().front();
-    if (best.x != best_x) {  // re-evaluated only when the best changes: the coordinator's CPU is the evaluators'
-      best_x = best.x;
-      best_eval = launcher.evaluate(best.x);
-    }
-    best_price = best_eval.price_per_flight;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-    const double rate = static_cast<double>(archipelago.evaluations()) / std::max(1e-9, elapsed);
-    const double left = static_cast<double>(settings.stop.generations - archipelago.generation()) * elapsed /
-                        static_cast<double>(std::max(1L, archipelago.generation()));
-    if (bus) {
-      const auto* dds = dynamic_cast<const coordinator::DdsCampaignEvaluator*>(campaign_evaluator.get());
-      bus->publish(wire::ProgressMessage{campaign, archipelago.done() ? "finished" : "running", archipelago.generation(),
-                                         settings.stop.generations, archipelago.evaluations(), rate, best.f.objectives.front(), best_price,
-                                         best_eval.fitness_case == problem::FitnessCase::orbit_reached,
-                                         static_cast<double>(feasible) / static_cast<double>(batch.size()),
-                                         dds ? static_cast<std::uint32_t>(dds->live_evaluators()) : 0u, best.x, island_best(archipelago)});
-    }
-    if (!o.quiet)
-      std::cerr << fmt::format("\rgen {:>5}/{}  evals {:>7}  {:>6.0f} ev/s  best {:>14.6g}  price {:>10.0f}  {}  feasible {:>3.0f}%  left {}   ",
-                               archipelago.generation(), settings.stop.generations, archipelago.evaluations(), rate,
-                               best.f.objectives.front(), best_price, best_eval.fitness_case == problem::FitnessCase::orbit_reached ? "orbit" : "     ",
-                               100.0 * feasible / static_cast<double>(batch.size()), duration_text(left))
-                << std::flush;
-  }
-  if (!o.quiet) std::cerr << '\n';
-  if (interrupted) std::cerr << "interrupted: the results are those of the last complete generation\n";
-  long reassigned = 0, dropped = 0;
-  if (const auto* dds = dynamic_cast<const coordinator::DdsCampaignEvaluator*>(campaign_evaluator.get())) {
-    reassigned = dds->reassigned();
-    dropped = dds->dropped_results();
-  }
-  workers.reset();  // stop the evaluator processes
-  bus.reset();
-  const auto best = archipelago.best().front();
-  if (best.x != best_x) best_eval = launcher.evaluate(best.x);
-  config::Config optimum = launcher.filled(best.x);
-
-  // Second loop: the first stage's return, when it has free parameters and the ascent separates it.
-  nlohmann::json parameters = nlohmann::json::object();
-  for (std::size_t i = 0; i < space.size(); ++i) parameters[space.names()[i]] = best.x[i];
-  std::vector<double> reuse_vector;
-  std::string reuse_note;
-  {
-    const auto filled_doc = config::Document::from_config(optimum, doc->file_name());
-    const problem::DesignSpace reuse_space(*filled_doc, problem::Scope::return_trajectory, {"landing_burn_start_altitude_m"});
-    const bool reusable = optimum.has_reuse() && optimum.reuse().mode() != config::EXPENDABLE;
-    if (launcher.settings().coupled_return) {
-      // The vector held the return's parameters already.
-    } else if (reusable && reuse_space.size() > 0 && best_eval.fitness_case != problem::FitnessCase::infeasible_vehicle) {
-      const problem::ReuseProblem reuse(*filled_doc);
-      if (reuse.ascent_flown()) {
-        optim::HarmonySearch ihs(reuse_space.bounds(), harmony_settings(*doc, settings.island.seed));
-        optim::ThreadEvaluator ihs_evaluator([&](const optim::Vector& x) { return reuse.evaluate(x).fitness; }, threads);
-        optim::run(ihs, ihs_evaluator, [&](const optim::Algorithm& a) {
-          if (!o.quiet) std::cerr << fmt::format("\rreturn: improvisations {:>6}   ", a.evaluations()) << std::flush;
-        });
-        if (!o.quiet) std::cerr << '\n';
-        // From the front, the landing closest to the requirements: altitude (m) + speed (m/s) + distance (km).
-        const auto front = ihs.best();
-        const auto score = [](const optim::Member& m) { return m.f.objectives[0] + m.f.objectives[1] + m.f.objectives[2] / 1000; };
-        const auto chosen = *std::min_element(front.begin(), front.end(), [&](const auto& a, const auto& b) { return score(a) < score(b); });
-        reuse_vector = chosen.x;
-        optimum = reuse.filled(chosen.x);
-        for (std::size_t i = 0; i < reuse_space.size(); ++i) parameters[reuse_space.names()[i]] = chosen.x[i];
-        std::ofstream front_csv(out / "reuse_front.csv");
-        front_csv << "f1_altitude,f2_speed,f3_distance";
-        for (const auto& n : reuse_space.names()) front_csv << ',' << n;
-        front_csv << '\n';
-        for (const auto& m : front) {
-          front_csv << fmt::format("{:.8g},{:.8g},{:.8g}", m.f.objectives[0], m.f.objectives[1], m.f.objectives[2]);
-          for (double v : m.x) front_csv << ',' << fmt::format("{:.10g}", v);
-          front_csv << '\n';
-        }
-      } else {
-        reuse_note = "the optimum's first stage did not separate: no return to optimise";
-      }
-    }
-    if (reuse_vector.empty() && reuse_space.size() > 0) {
-      // No second loop: the return's free parameters at the middle of their bounds, to fly the optimum.
-      std::vector<double> middle;
-      for (std::size_t i = 0; i < reuse_space.size(); ++i) middle.push_back((reuse_space.bounds().lower[i] + reuse_space.bounds().upper[i]) / 2);
-      optimum = reuse_space.fill(optimum, middle);
-      if (reuse_note.empty()) reuse_note = "no return optimised (an expendable or infeasible optimum): its free parameters are at mid-range";
-    }
-  }
-
-  // The optimum as a config of fixed values, and its reports as the commands print them.
-  std::string text;
-  google::protobuf::TextFormat::PrintToString(optimum, &text);
-  write_text(out / "optimum.pbtxt", "# The optimum of srlv optimize --config " + o.config_path + ", every parameter fixed.\n" + text);
-  const std::string optimum_path = (out / "optimum.pbtxt").string();
-  const auto priced = price_config(optimum_path);
-  nlohmann::json result = {{"fitness", best.f.objectives},
-                           {"violation", best.f.violation},
-                           {"fitness_case", static_cast<int>(best_eval.fitness_case)},
-                           {"design_vector", best.x},
-                           {"reuse_vector", reuse_vector},
-                           {"parameters", parameters},
-                           {"price_per_flight", best_eval.price_per_flight},
-                           {"gtow_kg", best_eval.gtow_kg},
-                           {"feasible", best_eval.fitness_case == problem::FitnessCase::orbit_reached},
-                           {"reason", best_eval.reason},
-                           {"evaluations", archipelago.evaluations()},
-                           {"generations", archipelago.generation()},
-                           {"seed", settings.island.seed},
-                           {"threads", threads},
-                           {"evaluator_processes", processes},
-                           {"reassigned_candidates", reassigned},
-                           {"dropped_results", dropped},
-                           {"wall_time_s", std::chrono::duration<double>(Clock::now() - started).count()}};
-  if (priced.priced) {
-    result["currency"] = priced.priced->money.currency();
-    result["year"] = priced.priced->money.year();
-    write_text(out / "vehicle.txt", vehicle_text(*priced.priced));
-    write_text(out / "cost.txt", cost_text(*priced.priced));
-    auto json = vehicle_json(*priced.priced);
-    json["cost"] = cost_json(*priced.priced);
-    write_text(out / "cost.json", json.dump(2));
-  }
-  std::string reason;
-  const auto flight = fly_config(optimum_path, (out / "flight").string(), &reason);
-  if (flight) {
-    write_text(out / "flight.txt", flight_text(*flight));
-    write_text(out / "flight.json", flight_json(*flight).dump(2));
-    if (flight->descent) result["landed"] = flight->descent->landed;
-  }
-  if (!reuse_note.empty()) result["reuse_note"] = reuse_note;
-  write_text(out / "optimum.json", result.dump(2));
-  *archive.mutable_optimum() = member_message(best);
-  archive.set_evaluations(archipelago.evaluations());
-  {
-    // A resumed campaign's archive holds the generations since the resume (generations.csv holds all).
-    std::ofstream f(out / "results.pb", std::ios::binary);
-    if (!f || !archive.SerializeToOstream(&f)) throw std::runtime_error("cannot write " + (out / "results.pb").string());
-  }
-  std::string summary = fmt::format("srlv optimize: {} evaluations, {} generations, seed {}, {} threads, {:.1f} s\n\n", archipelago.evaluations(),
-                                    archipelago.generation(), settings.island.seed, threads, result["wall_time_s"].get<double>());
-  summary += fmt::format("fitness {:.10g} (case {}: {})\n", best.f.objectives.front(), static_cast<int>(best_eval.fitness_case), best_eval.reason);
-  if (priced.priced) summary += fmt::format("price per flight {:.0f} {}, GTOW {:.0f} kg\n", best_eval.price_per_flight, priced.priced->money.unit(), best_eval.gtow_kg);
-  summary += "\nparameters:\n";
-  for (const auto& [name, value] : parameters.items()) summary += fmt::format("  {:<45} {:.6g}\n", name, value.get<double>());
-  write_text(out / "summary.txt", summary);
-  std::cout << summary;
+int run_optimize(const OptimizeOptions& o) {
+  const auto& stop = interrupt_on_signals();
+  coordinator::CampaignOptions c;
+  c.config_path = o.config_path;
+  c.out_dir = o.resume_dir.empty() ? o.out_dir : o.resume_dir;
+  c.resume = !o.resume_dir.empty();
+  c.source = o.evaluators == 0 ? coordinator::EvaluatorSource::threads : coordinator::EvaluatorSource::local_processes;
+  c.processes = o.evaluators;
+  c.domain = o.domain;
+  c.threads = o.threads;
+  c.seed = o.seed;
+  c.generations = o.generations;
+  coordinator::Campaign campaign(std::move(c));
+  coordinator::TerminalProgress terminal(std::cerr);
+  const auto result = campaign.run(
+      [&](const coordinator::ProgressEvent& e) {
+        if (!o.quiet || e.kind == coordinator::ProgressEvent::Kind::interrupted) terminal(e);
+      },
+      &stop);
+  terminal.close();
+  std::cout << result.summary;
   return kExitOk;
 }
 

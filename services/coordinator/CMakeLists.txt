@@ -4,5 +4,10 @@ target_include_directories(srlv_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(spdlog REQUIRED)
 target_link_libraries(srlv_coordinator PUBLIC srlv_wire srlv_problem PRIVATE spdlog::spdlog srlv_warnings)
 
+# The campaign as a library (campaign.hpp): both loops, evaluators, checkpoints, progress, results
+# folder; run by `srlv optimize`, `srlv study` and srlv-coordinator.
+add_library(srlv_campaign STATIC campaign.cpp)
+target_link_libraries(srlv_campaign PUBLIC srlv_coordinator srlv_reports srlv_problem nlohmann_json::nlohmann_json PRIVATE fmt::fmt srlv_warnings)
+
 add_executable(srlv-coordinator main.cpp)
-target_link_libraries(srlv-coordinator PRIVATE srlv_cli srlv_warnings)
+target_link_libraries(srlv-coordinator PRIVATE srlv_campaign CLI11::CLI11 srlv_warnings)

@@ -1,30 +1,54 @@
-// srlv-coordinator: the campaign owner for a cluster. It runs the campaign of `srlv optimize`
+// srlv-coordinator: the campaign owner for a cluster. It runs a campaign of the campaign library
 // (checkpoints, results, --resume) but starts no evaluator: they are started by the cluster's
 // scheduler (deploy/slurm) or a standing pool (deploy/systemd) with the same campaign and domain.
 //   srlv-coordinator --config FILE --out DIR --campaign ID [--domain D] [--seed S] [--generations G] [--resume DIR]
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 
-#include "optimize.hpp"
+#include "campaign.hpp"
 #include "srlv/config/document.hpp"
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+void on_interrupt(int) { interrupted = true; }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"srlv-coordinator: runs a campaign served by evaluators started elsewhere (Cyclone DDS)"};
-  srlv::cli::OptimizeOptions o;
-  o.external_evaluators = true;
-  o.evaluators = 1;  // over DDS
+  srlv::coordinator::CampaignOptions o;
+  o.source = srlv::coordinator::EvaluatorSource::external;
+  std::string resume_dir;
+  bool quiet = false;
   app.add_option("--config", o.config_path, "Config file with free parameters")->required();
   app.add_option("--out", o.out_dir, "Directory for the results");
-  app.add_option("--resume", o.resume_dir, "Continue the campaign checkpointed in DIR");
+  app.add_option("--resume", resume_dir, "Continue the campaign checkpointed in DIR");
   app.add_option("--campaign", o.campaign, "Campaign id: the evaluators' --campaign")->required();
   app.add_option("--domain", o.domain, "DDS domain id");
   app.add_option("--seed", o.seed, "Random seed");
   app.add_option("--generations", o.generations, "Generations");
-  app.add_flag("--quiet", o.quiet, "No progress line");
+  app.add_flag("--quiet", quiet, "No progress line");
   CLI11_PARSE(app, argc, argv);
+  if (!resume_dir.empty()) {
+    o.out_dir = resume_dir;
+    o.resume = true;
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   try {
-    return srlv::cli::run_optimize(o);
+    srlv::coordinator::Campaign campaign(std::move(o));
+    srlv::coordinator::TerminalProgress terminal(std::cerr);
+    const auto result = campaign.run(
+        [&](const srlv::coordinator::ProgressEvent& e) {
+          if (!quiet || e.kind == srlv::coordinator::ProgressEvent::Kind::interrupted) terminal(e);
+        },
+        &interrupted);
+    terminal.close();
+    std::cout << result.summary;
+    return 0;
   } catch (const srlv::config::ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
