@@ -20,6 +20,8 @@ srlv_add_test(unit_optimization SOURCES unit/optimization_test.cpp DEPENDS srlv_
 srlv_add_test(unit_problem SOURCES unit/problem_test.cpp DEPENDS srlv_problem LABELS unit)
 srlv_add_test(unit_reuse_problem SOURCES unit/reuse_problem_test.cpp DEPENDS srlv_problem LABELS unit)
 target_compile_definitions(unit_problem PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+srlv_add_test(unit_study_sweep SOURCES unit/study_sweep_test.cpp DEPENDS srlv_study srlv_config LABELS unit)
+target_compile_definitions(unit_study_sweep PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # Validation tests: the thesis's validation tables (section 3.5).
 srlv_add_test(validation_vehicle SOURCES validation/vehicle_validation_test.cpp DEPENDS srlv_validation LABELS validation)
@@ -49,6 +51,9 @@ if(SRLV_BUILD_BENCHMARKS)
   endif()
   add_executable(bench_flight benchmarks/bench_flight.cpp)
   target_link_libraries(bench_flight PRIVATE srlv_validation benchmark::benchmark srlv_warnings)
+  add_executable(bench_sweep benchmarks/bench_sweep.cpp)
+  target_link_libraries(bench_sweep PRIVATE srlv_study srlv_config benchmark::benchmark srlv_warnings)
+  target_compile_definitions(bench_sweep PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 endif()
 
 # Integration: real coordinator and evaluator processes over Cyclone DDS on loopback.
@@ -56,6 +61,9 @@ add_test(NAME integration_dds_campaign
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_campaign_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_campaign PROPERTIES LABELS "integration;fault" TIMEOUT 600)
+add_test(NAME integration_sweep
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(integration_sweep PROPERTIES LABELS "integration;cli" TIMEOUT 120)
 srlv_add_test(integration_dds_faults SOURCES integration/dds_faults_test.cpp DEPENDS srlv_coordinator LABELS "integration;fault")
 target_compile_definitions(integration_dds_faults PRIVATE SRLV_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 
