@@ -64,6 +64,10 @@ set_tests_properties(integration_dds_campaign PROPERTIES LABELS "integration;fau
 add_test(NAME integration_sweep
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(integration_sweep PROPERTIES LABELS "integration;cli" TIMEOUT 120)
+add_test(NAME integration_dds_study
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_study_test.py $<TARGET_FILE:srlv>
+                 ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(integration_dds_study PROPERTIES LABELS "integration;fault" TIMEOUT 600)
 srlv_add_test(integration_dds_faults SOURCES integration/dds_faults_test.cpp DEPENDS srlv_coordinator LABELS "integration;fault")
 target_compile_definitions(integration_dds_faults PRIVATE SRLV_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 

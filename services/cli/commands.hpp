@@ -13,6 +13,7 @@ void add_cost_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 
 // The options every config command takes.
 struct ConfigCommandOptions {

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   srlv::cli::add_simulate_command(app);
   srlv::cli::add_optimize_command(app);
   srlv::cli::add_sweep_command(app);
+  srlv::cli::add_study_command(app);
   srlv::cli::add_validate_command(app);
   // An unknown word in the command's place is an error even beside --help (which CLI11 would answer).
   const auto known = [&app](const std::string& word) {

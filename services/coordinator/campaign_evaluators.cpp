@@ -254,9 +254,16 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   return out;
 }
 
-EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain, const std::string& campaign) {
+EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns) {
   const pid_t parent = getpid();
   const std::string d = std::to_string(domain);
+  // The command line, made before fork (the child only execs).
+  std::vector<std::string> words{executable};
+  for (const auto& c : campaigns) words.insert(words.end(), {"--campaign", c});
+  words.insert(words.end(), {"--domain", d, "--threads", "1"});
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
   // SIGTERM/SIGINT blocked across fork: the child resets the parent's handlers to the default, then
   // unblocks, so a signal sent before its exec still ends it.
   sigset_t block, previous;
@@ -277,8 +284,7 @@ EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count,
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (getppid() != parent) _exit(1);  // the parent died before the prctl
       pthread_sigmask(SIG_SETMASK, &previous, nullptr);
-      execl(executable.c_str(), executable.c_str(), "--campaign", campaign.c_str(), "--domain", d.c_str(), "--threads", "1",
-            static_cast<char*>(nullptr));
+      execv(executable.c_str(), argv.data());
       _exit(127);
     }
     pids_.push_back(pid);

@@ -106,7 +106,10 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
 // are blocked across fork, so one that reaches a child before its exec is not lost.
 class EvaluatorProcesses {
  public:
-  EvaluatorProcesses(const std::string& executable, int count, int domain, const std::string& campaign);
+  EvaluatorProcesses(const std::string& executable, int count, int domain, const std::string& campaign)
+      : EvaluatorProcesses(executable, count, domain, std::vector<std::string>{campaign}) {}
+  // Each serving every campaign of the list (a study's pool: one partition each).
+  EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns);
   ~EvaluatorProcesses();
   const std::vector<pid_t>& pids() const { return pids_; }
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));  // idempotent

@@ -1,0 +1,304 @@
+#include "srlv/study/study.hpp"
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cctype>
+#include <charconv>
+#include <cstdlib>
+#include <set>
+
+#include "srlv/study.pb.h"
+
+namespace srlv::study {
+namespace {
+
+namespace pb = google::protobuf;
+
+struct Step {
+  std::string name;
+  int index = -1;
+};
+
+[[noreturn]] void bad(const std::string& file, int line, const std::string& path, const std::string& why) {
+  throw config::ConfigError(file, line, path, why);
+}
+
+std::vector<Step> steps_of(const std::string& path, const std::string& file, int line) {
+  std::vector<Step> out;
+  std::size_t at = 0;
+  while (at <= path.size()) {
+    const auto end = std::min(path.find('.', at), path.size());
+    std::string part = path.substr(at, end - at);
+    Step s;
+    if (const auto open = part.find('['); open != std::string::npos) {
+      if (part.back() != ']') bad(file, line, path, "an index is written [N]");
+      const std::string number = part.substr(open + 1, part.size() - open - 2);
+      int index = -1;
+      const auto [p, ec] = std::from_chars(number.data(), number.data() + number.size(), index);
+      if (ec != std::errc() || p != number.data() + number.size() || index < 0) bad(file, line, path, "the index '" + number + "' is not a count");
+      s.index = index;
+      part = part.substr(0, open);
+    }
+    if (part.empty()) bad(file, line, path, "an empty field name");
+    s.name = part;
+    out.push_back(s);
+    at = end + 1;
+  }
+  return out;
+}
+
+std::string enum_names(const pb::EnumDescriptor* e) {
+  std::string out;
+  for (int i = 0; i < e->value_count(); ++i)
+    if (!e->value(i)->name().ends_with("_UNSET")) out += (out.empty() ? "" : ", ") + e->value(i)->name();
+  return out;
+}
+
+// Sets a scalar (or repeated scalar at `index`, appending at the end) from its text.
+void set_scalar(pb::Message& m, const pb::FieldDescriptor* f, int index, const std::string& value, const std::string& file, int line,
+                const std::string& path) {
+  const auto* r = m.GetReflection();
+  const bool repeated = f->is_repeated();
+  const bool append = repeated && index == r->FieldSize(m, f);
+  const auto whole_number = [&]() -> long long {
+    long long v = 0;
+    const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (ec != std::errc() || p != value.data() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not an integer");
+    return v;
+  };
+  switch (f->cpp_type()) {
+    case pb::FieldDescriptor::CPPTYPE_INT32:
+    case pb::FieldDescriptor::CPPTYPE_INT64:
+    case pb::FieldDescriptor::CPPTYPE_UINT32:
+    case pb::FieldDescriptor::CPPTYPE_UINT64: {
+      const long long v = whole_number();
+      const bool is_unsigned = f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32 || f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT64;
+      if (is_unsigned && v < 0) bad(file, line, path, "must not be negative");
+      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32 && (v < INT32_MIN || v > INT32_MAX)) bad(file, line, path, "out of range");
+      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32 && v > static_cast<long long>(UINT32_MAX)) bad(file, line, path, "out of range");
+      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32)
+        repeated ? (append ? r->AddInt32(&m, f, static_cast<std::int32_t>(v)) : r->SetRepeatedInt32(&m, f, index, static_cast<std::int32_t>(v)))
+                 : r->SetInt32(&m, f, static_cast<std::int32_t>(v));
+      else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT64)
+        repeated ? (append ? r->AddInt64(&m, f, v) : r->SetRepeatedInt64(&m, f, index, v)) : r->SetInt64(&m, f, v);
+      else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32)
+        repeated ? (append ? r->AddUInt32(&m, f, static_cast<std::uint32_t>(v)) : r->SetRepeatedUInt32(&m, f, index, static_cast<std::uint32_t>(v)))
+                 : r->SetUInt32(&m, f, static_cast<std::uint32_t>(v));
+      else
+        repeated ? (append ? r->AddUInt64(&m, f, static_cast<std::uint64_t>(v)) : r->SetRepeatedUInt64(&m, f, index, static_cast<std::uint64_t>(v)))
+                 : r->SetUInt64(&m, f, static_cast<std::uint64_t>(v));
+      return;
+    }
+    case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+    case pb::FieldDescriptor::CPPTYPE_FLOAT: {
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || end != value.c_str() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not a number");
+      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE)
+        repeated ? (append ? r->AddDouble(&m, f, v) : r->SetRepeatedDouble(&m, f, index, v)) : r->SetDouble(&m, f, v);
+      else
+        repeated ? (append ? r->AddFloat(&m, f, static_cast<float>(v)) : r->SetRepeatedFloat(&m, f, index, static_cast<float>(v)))
+                 : r->SetFloat(&m, f, static_cast<float>(v));
+      return;
+    }
+    case pb::FieldDescriptor::CPPTYPE_BOOL: {
+      if (value != "true" && value != "false") bad(file, line, path, "wrong type: '" + value + "' is not true or false");
+      repeated ? (append ? r->AddBool(&m, f, value == "true") : r->SetRepeatedBool(&m, f, index, value == "true")) : r->SetBool(&m, f, value == "true");
+      return;
+    }
+    case pb::FieldDescriptor::CPPTYPE_STRING:
+      repeated ? (append ? r->AddString(&m, f, value) : r->SetRepeatedString(&m, f, index, value)) : r->SetString(&m, f, value);
+      return;
+    case pb::FieldDescriptor::CPPTYPE_ENUM: {
+      const auto* v = f->enum_type()->FindValueByName(value);
+      if (!v || v->name().ends_with("_UNSET")) bad(file, line, path, "wrong value: '" + value + "' is not one of " + enum_names(f->enum_type()));
+      repeated ? (append ? r->AddEnum(&m, f, v) : r->SetRepeatedEnum(&m, f, index, v)) : r->SetEnum(&m, f, v);
+      return;
+    }
+    case pb::FieldDescriptor::CPPTYPE_MESSAGE: break;
+  }
+}
+
+// A message field from its text format; a design parameter (srlv.config.Parameter) from a bare number too.
+void set_message(pb::Message& target, const std::string& value, const std::string& file, int line, const std::string& path) {
+  target.Clear();
+  char* end = nullptr;
+  const double number = std::strtod(value.c_str(), &end);
+  if (target.GetDescriptor() == config::Parameter::descriptor() && !value.empty() && end == value.c_str() + value.size()) {
+    static_cast<config::Parameter&>(target).set_value(number);
+    return;
+  }
+  struct Collector : pb::io::ErrorCollector {
+    std::string first;
+    void AddError(int, int, const std::string& message) override {
+      if (first.empty()) first = message;
+    }
+  } errors;
+  pb::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(value, &target))
+    bad(file, line, path, "wrong value for a " + target.GetDescriptor()->name() + " (its text format): " + errors.first);
+}
+
+bool is_mode(const std::string& path) { return path == "reuse.mode"; }
+
+// What a reuse mode implies (reserved propellant, recovery and refurbishment, f1, complexity):
+// cleared so that the new mode's defaults apply.
+void clear_mode_defaults(config::Config& c) {
+  c.mutable_reuse()->clear_reserved_propellant_fraction();
+  c.mutable_cost()->clear_recovery_fraction();
+  c.mutable_cost()->clear_refurbishment_fraction();
+  c.mutable_cost()->clear_vehicle_complexity_per_stage();
+  if (c.cost().has_transcost()) c.mutable_cost()->mutable_transcost()->clear_f1();
+}
+
+int line_of(const pb::TextFormat::ParseInfoTree* tree, const pb::FieldDescriptor* f, int index) {
+  if (!tree) return 0;
+  const auto location = tree->GetLocation(f, index);
+  return location.line + 1;
+}
+
+bool valid_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  for (char ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' && ch != '.') return false;
+  return true;
+}
+
+}  // namespace
+
+void apply_override(config::Config& config, const std::string& path, const std::string& value, bool remove, const std::string& file, int line) {
+  const auto steps = steps_of(path, file, line);
+  pb::Message* m = &config;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const auto& s = steps[k];
+    const bool last = k + 1 == steps.size();
+    const auto* d = m->GetDescriptor();
+    const auto* f = d->FindFieldByName(s.name);
+    if (!f) bad(file, line, path, "unknown field '" + s.name + "' in " + d->name());
+    const auto* r = m->GetReflection();
+    if (f->is_repeated() && s.index < 0) bad(file, line, path, "'" + s.name + "' is repeated: name an element, " + s.name + "[N]");
+    if (!f->is_repeated() && s.index >= 0) bad(file, line, path, "'" + s.name + "' is not repeated: no index");
+    const int size = f->is_repeated() ? r->FieldSize(*m, f) : 0;
+    if (f->is_repeated() && s.index > size)
+      bad(file, line, path, "index " + std::to_string(s.index) + " of '" + s.name + "' (it has " + std::to_string(size) + "; the next appends)");
+    if (last && remove) {
+      if (!f->is_repeated() || s.index >= size) bad(file, line, path, "remove: needs an existing element of a repeated field");
+      for (int i = s.index; i + 1 < size; ++i) r->SwapElements(m, f, i, i + 1);
+      r->RemoveLast(m, f);
+      return;
+    }
+    if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+      pb::Message* next = f->is_repeated() ? (s.index == size ? r->AddMessage(m, f) : r->MutableRepeatedMessage(m, f, s.index)) : r->MutableMessage(m, f);
+      if (last) return set_message(*next, value, file, line, path);
+      m = next;
+      continue;
+    }
+    if (!last) bad(file, line, path, "'" + s.name + "' is a value, not a message: nothing inside it");
+    set_scalar(*m, f, s.index, value, file, line, path);
+  }
+}
+
+StudyPlan plan_study(std::string_view study_text, const std::string& study_file, const std::function<std::string(const std::string&)>& read_base) {
+  Study study;
+  pb::TextFormat::ParseInfoTree tree;
+  {
+    struct Collector : pb::io::ErrorCollector {
+      int line = 0;
+      std::string message;
+      void AddError(int l, int, const std::string& m) override {
+        if (message.empty()) line = l + 1, message = m;
+      }
+    } errors;
+    pb::TextFormat::Parser parser;
+    parser.RecordErrorsTo(&errors);
+    parser.WriteLocationsTo(&tree);
+    if (!parser.ParseFromString(std::string(study_text), &study)) bad(study_file, errors.line, "", errors.message);
+  }
+  const auto* sd = Study::descriptor();
+  StudyPlan plan;
+  plan.name = study.name();
+  if (study.has_base() == study.has_base_config())
+    bad(study_file, 1, "base", "a study names its base problem: base: \"FILE\" or base_config { ... }, one of them");
+  std::unique_ptr<config::Document> base;
+  if (study.has_base()) {
+    plan.base_text = read_base(study.base());
+    base = config::Document::parse(plan.base_text, study.base());
+  } else {
+    pb::TextFormat::PrintToString(study.base_config(), &plan.base_text);
+    base = config::Document::from_config(study.base_config(), study_file);
+  }
+  if (study.has_generations()) {
+    if (study.generations() < 1) bad(study_file, line_of(&tree, sd->FindFieldByName("generations"), -1), "generations", "must be at least 1");
+    plan.generations = study.generations();
+  }
+  if (study.has_parallel_campaigns()) {
+    if (study.parallel_campaigns() < 1)
+      bad(study_file, line_of(&tree, sd->FindFieldByName("parallel_campaigns"), -1), "parallel_campaigns", "must be at least 1");
+    plan.parallel_campaigns = study.parallel_campaigns();
+  }
+
+  const auto* set_field = Variant::descriptor()->FindFieldByName("set");
+  // One variant from a list of (variant, its parse tree) pieces: the matrix's levels or one named variant.
+  const auto build = [&](std::string name, const std::vector<std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*>>& pieces, int line) {
+    PlannedVariant v;
+    v.name = std::move(name);
+    v.line = line;
+    v.config = base->config();
+    for (int pass = 0; pass < 2; ++pass)  // the reuse mode first: it clears what it implies
+      for (const auto& [piece, t] : pieces)
+        for (int i = 0; i < piece->set_size(); ++i) {
+          const auto& o = piece->set(i);
+          if (is_mode(o.path()) != (pass == 0)) continue;
+          const int at = line_of(t, set_field, i);
+          if (!o.has_path()) bad(study_file, at, "set", "an override names its path");
+          if (!o.has_value() && !o.remove()) bad(study_file, at, o.path(), "an override has a value (or remove: true)");
+          if (is_mode(o.path())) clear_mode_defaults(v.config);
+          apply_override(v.config, o.path(), o.value(), o.remove(), study_file, at);
+          v.overrides.emplace_back(o.path(), o.remove() ? std::string("(removed)") : o.value());
+        }
+    return v;
+  };
+  std::set<std::string> names;
+  const auto add = [&](PlannedVariant v) {
+    if (!valid_name(v.name)) bad(study_file, v.line, "name", "'" + v.name + "' cannot name a results folder (letters, digits, '-', '_', '.')");
+    if (!names.insert(v.name).second) bad(study_file, v.line, "name", "two variants are named '" + v.name + "'");
+    plan.variants.push_back(std::move(v));
+  };
+  const auto* variant_field = sd->FindFieldByName("variant");
+  for (int k = 0; k < study.variant_size(); ++k)
+    add(build(study.variant(k).name(), {{&study.variant(k), tree.GetTreeForNested(variant_field, k)}}, line_of(&tree, variant_field, k)));
+  if (study.axis_size() > 0) {
+    const auto* axis_field = sd->FindFieldByName("axis");
+    const auto* level_field = Axis::descriptor()->FindFieldByName("level");
+    for (int a = 0; a < study.axis_size(); ++a)
+      if (study.axis(a).level_size() == 0) bad(study_file, line_of(&tree, axis_field, a), "axis", "an axis has at least one level");
+    std::vector<int> at(static_cast<std::size_t>(study.axis_size()), 0);
+    for (;;) {
+      std::vector<std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*>> pieces;
+      std::string name;
+      int line = 0;
+      for (int a = 0; a < study.axis_size(); ++a) {
+        const int l = at[static_cast<std::size_t>(a)];
+        const auto* axis_tree = tree.GetTreeForNested(axis_field, a);
+        pieces.emplace_back(&study.axis(a).level(l), axis_tree ? axis_tree->GetTreeForNested(level_field, l) : nullptr);
+        name += (a ? "_" : "") + study.axis(a).level(l).name();
+        if (a == 0) line = line_of(axis_tree, level_field, l);
+      }
+      add(build(name, pieces, line));
+      int a = study.axis_size() - 1;
+      for (; a >= 0; --a) {
+        auto& l = at[static_cast<std::size_t>(a)];
+        if (++l < study.axis(a).level_size()) break;
+        l = 0;
+      }
+      if (a < 0) break;
+    }
+  }
+  if (plan.variants.empty()) add(build("base", {}, 1));
+  return plan;
+}
+
+}  // namespace srlv::study

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""srlv study on real processes (issue 11): a 4-variant study (first-stage engines 9 or 1 x RTLS or
+expendable) with tiny budgets over 2 evaluator processes on loopback DDS gives the same study.csv as
+on threads; killed (-9) mid-way and resumed it gives it again, and leaves no evaluator behind; the
+reusable rows name their expendable counterparts; bad overrides are refused with file:line: path.
+Each run on its own DDS domain. Usage: dds_study_test.py SRLV EXAMPLES_DIR DEPLOY_DIR"""
+import csv, json, os, random, re, signal, subprocess, sys, tempfile, time
+
+srlv, examples, deploy = sys.argv[1:4]
+env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
+failures = []
+work = tempfile.mkdtemp(prefix='dds-study-')
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+base = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
+base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 5 generations: 25 seed: 3 migration_interval: 5 }', base, count=1)
+base = re.sub(r'reuse_optimizer \{[^}]*\}', 'reuse_optimizer { algorithm: "IHS" memory_size: 5 improvisations: 16 batch: 8 }', base)
+open(os.path.join(work, 'base.pbtxt'), 'w').write(base)
+study = os.path.join(work, 'study.pbtxt')
+open(study, 'w').write('''name: "engines x reuse"
+base: "base.pbtxt"
+axis { name: "engines"
+  level { name: "e9" }
+  level { name: "e1" set { path: "stage[0].engines" value: "1" } set { path: "reuse.boostback_engines" value: "1" }
+                     set { path: "reuse.reentry_engines" value: "1" } } }
+axis { name: "reuse" level { name: "rtls" } level { name: "exp" set { path: "reuse.mode" value: "EXPENDABLE" } } }
+''')
+
+def run(name, evaluators, *extra):
+    out = os.path.join(work, name)
+    args = [srlv, 'study', '--config', study, '--evaluators', str(evaluators), '--domain', str(random.randint(20, 220)), '--quiet', *extra]
+    return out, (args + ['--out', out] if '--resume' not in extra else args)
+
+def table(out):
+    return open(os.path.join(out, 'study.csv')).read()
+
+out_threads, args = run('threads', 0)
+r = subprocess.run(args, env=env, capture_output=True, text=True, timeout=300)
+check(r.returncode == 0, f'threads: exit {r.returncode}: {r.stderr[-400:]}')
+reference = table(out_threads)
+rows = list(csv.DictReader(open(os.path.join(out_threads, 'study.csv'))))
+check(sorted(row['name'] for row in rows) == ['e1_exp', 'e1_rtls', 'e9_exp', 'e9_rtls'], f'variants {[row["name"] for row in rows]}')
+by_name = {row['name']: row for row in rows}
+check(by_name['e9_rtls']['expendable_counterpart'] == 'e9_exp' and by_name['e1_rtls']['expendable_counterpart'] == 'e1_exp', 'counterparts')
+check(by_name['e9_exp']['landed'] == '' and by_name['e9_rtls']['landed'] in ('true', 'false'), 'landed only for reusable rows')
+document = json.load(open(os.path.join(out_threads, 'study.json')))
+for v in document['variants']:
+    for key in ['name', 'overrides', 'price_per_flight', 'price_per_kg', 'gtow_kg', 'orbit_reached', 'landed', 'landing_distance_m', 'stages', 'results_dir']:
+        check(key in v, f'study.json: {v.get("name")} without {key}')
+    check(os.path.exists(os.path.join(out_threads, v['results_dir'], 'optimum.json')), f'{v["name"]}: no results folder')
+    check(len(v['stages']) == 2 and all('tfu_cost' in s for s in v['stages']), f'{v["name"]}: stages')
+    # The row is the variant's own results: its price is the one srlv cost gives for its optimum.
+    c = json.loads(subprocess.run([srlv, 'cost', '--config', os.path.join(out_threads, v['results_dir'], 'optimum.pbtxt'), '--json'],
+                                  capture_output=True, text=True).stdout)['cost']
+    check(abs(c['price_per_flight'] - v['price_per_flight']) <= 1e-9 * c['price_per_flight'], f'{v["name"]}: price against srlv cost')
+check(document['variants'][0]['overrides'] == {} or 'stage[0].engines' in json.dumps(document['variants']), 'overrides recorded')
+ranked = [v['price_per_flight'] for v in document['variants'] if v['orbit_reached'] == document['variants'][0]['orbit_reached']]
+check(ranked == sorted(ranked), 'ranked by price')
+
+out_dds, args = run('dds', 2)
+r = subprocess.run(args, env=env, capture_output=True, text=True, timeout=300)
+check(r.returncode == 0, f'dds: exit {r.returncode}: {r.stderr[-400:]}')
+check(r.returncode != 0 or table(out_dds) == reference, 'dds: study.csv differs from the one on threads')
+
+def generations_done(out):
+    n = 0
+    for v in ['e9_rtls', 'e9_exp', 'e1_rtls', 'e1_exp']:
+        try:
+            n += max(0, sum(1 for _ in open(os.path.join(out, 'variants', v, 'generations.csv'))) - 1) // 10
+        except OSError:
+            pass
+    return n
+
+def evaluators_of(pid):
+    r = subprocess.run(['pgrep', '-P', str(pid), '-f', 'srlv-evaluator'], capture_output=True, text=True)
+    return [int(p) for p in r.stdout.split()]
+
+out_killed, args = run('killed', 2)
+p = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+deadline = time.time() + 120
+while generations_done(out_killed) < 35 and p.poll() is None and time.time() < deadline:
+    time.sleep(0.02)
+check(p.poll() is None, 'killed: the study ended before it could be killed')
+children = evaluators_of(p.pid)
+check(len(children) == 2, f'killed: {len(children)} evaluator processes, not 2')
+p.kill()
+p.communicate()
+gone = time.time() + 10
+alive = lambda: [c for c in children if os.path.exists(f'/proc/{c}') and open(f'/proc/{c}/stat').read().split()[2] != 'Z']
+while alive() and time.time() < gone:
+    time.sleep(0.1)
+check(not alive(), 'killed: evaluator processes outlived the study')
+check(not os.path.exists(os.path.join(out_killed, 'study.csv')), 'killed: a study.csv before the end')
+_, args = run('killed', 2, '--resume', out_killed)
+r = subprocess.run(args, env=env, capture_output=True, text=True, timeout=300)
+check(r.returncode == 0, f'resumed: exit {r.returncode}: {r.stderr[-400:]}')
+check(r.returncode != 0 or table(out_killed) == reference, 'resumed: study.csv differs from the undisturbed one')
+
+# Bad overrides: the study file, the line and the path.
+for name, line, pattern in [('unknown', 'set { path: "stage[0].engine" value: "5" }', r"bad\.pbtxt:3: stage\[0\]\.engine: unknown field 'engine' in Stage"),
+                            ('type', 'set { path: "stage[0].engines" value: "five" }', r"bad\.pbtxt:3: stage\[0\]\.engines: wrong type: 'five' is not an integer"),
+                            ('enum', 'set { path: "reuse.mode" value: "RTL" }', r"bad\.pbtxt:3: reuse\.mode: wrong value: 'RTL' is not one of EXPENDABLE, RTLS, DRL"),
+                            ('index', 'set { path: "stage[5].engines" value: "1" }', r"bad\.pbtxt:3: stage\[5\]\.engines: index 5 of 'stage'")]:
+    bad = os.path.join(work, 'bad.pbtxt')
+    open(bad, 'w').write(f'base: "base.pbtxt"\nvariant {{ name: "v"\n  {line} }}\n')
+    r = subprocess.run([srlv, 'study', '--config', bad, '--out', os.path.join(work, 'bad-' + name), '--evaluators', '0'], capture_output=True, text=True)
+    check(r.returncode == 2, f'bad {name}: exit {r.returncode}, not 2')
+    check(re.search(pattern, r.stderr), f'bad {name}: message {r.stderr!r}')
+
+for f in failures:
+    print('FAIL', f)
+print(f'{0 if failures else 1} passed, {1 if failures else 0} failed')
+sys.exit(1 if failures else 0)
