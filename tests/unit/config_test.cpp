@@ -4,6 +4,7 @@
 #include <string>
 
 #include "srlv/config/read_cost.hpp"
+#include "srlv/config/read_flight.hpp"
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 
@@ -200,6 +201,46 @@ TEST(CostConfig, Convention) {
   EXPECT_EQ(t.convention, ::srlv::CostConvention::thesis);
   EXPECT_TRUE(t.switches().reused_stage_divided_twice);
   EXPECT_TRUE(t.switches().operations_not_converted);
+}
+
+// kBase with a launch site and a target orbit block in its mission, which starts on line 2.
+FlightInputs flight_of(const std::string& orbit_block) {
+  const auto text = replace(kBase, "mission { payload_mass_kg: 500 }\n",
+                            "mission { payload_mass_kg: 500 launch_site { latitude_deg: 28.6 } launch_azimuth_deg: 90\n" + orbit_block + " }\n");
+  std::string with_pitch = text;  // one pitch point per stage, on the lines of their mixture ratios
+  const std::string ratio = "mixture_ratio { value: 2.4 }", pitch = "pitch_deg { value: 80 } ";
+  for (auto at = with_pitch.find(ratio); at != std::string::npos; at = with_pitch.find(ratio, at + pitch.size() + ratio.size()))
+    with_pitch.insert(at, pitch);
+  const auto doc = Document::parse(with_pitch, "design.pbtxt");
+  return read_flight_inputs(*doc, read_vehicle_design(*doc, PropellantCatalog::builtin()));
+}
+
+TEST(FlightConfig, TargetOrbitCriterionAndCutoff) {
+  // ORBIT and a cutoff at the target energy by default (README, "Orbit reached"); THESIS, the
+  // tolerances and BURNOUT as written.
+  const auto defaults = flight_of("target_orbit { altitude_m: 650000 }");
+  EXPECT_EQ(defaults.mission.criterion, OrbitCriterion::orbit);
+  EXPECT_EQ(defaults.mission.cutoff, UpperStageCutoff::target_energy);
+  EXPECT_DOUBLE_EQ(defaults.mission.altitude_tolerance, 0.03);  // REQ-TR-001
+  const auto thesis = flight_of(
+      "target_orbit { altitude_m: 650000 criterion: THESIS altitude_tolerance: 0.05 inclination_tolerance_deg: 2 cutoff: BURNOUT }");
+  EXPECT_EQ(thesis.mission.criterion, OrbitCriterion::thesis);
+  EXPECT_EQ(thesis.mission.cutoff, UpperStageCutoff::burnout);
+  EXPECT_DOUBLE_EQ(thesis.mission.altitude_tolerance, 0.05);
+  EXPECT_NEAR(thesis.mission.inclination_tolerance_rad, 2 * 3.14159265358979323846 / 180, 1e-15);
+}
+
+TEST(FlightConfig, BadTargetOrbitNamesItsLine) {
+  for (const std::string bad : {"altitude_tolerance: 0", "altitude_tolerance: 1.5", "max_eccentricity: 1", "inclination_deg: 200",
+                                "inclination_tolerance_deg: -1"}) {
+    try {
+      flight_of("target_orbit { altitude_m: 650000\n" + bad + " }");
+      ADD_FAILURE() << bad << ": no ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.line(), 3) << bad << ": " << e.what();  // the bad value's line
+      EXPECT_EQ(e.field().rfind("mission.target_orbit.", 0), 0u) << e.field();
+    }
+  }
 }
 
 }  // namespace
