@@ -20,6 +20,7 @@ srlv_add_test(unit_optimization SOURCES unit/optimization_test.cpp DEPENDS srlv_
 srlv_add_test(unit_problem SOURCES unit/problem_test.cpp DEPENDS srlv_problem LABELS unit)
 srlv_add_test(unit_reuse_problem SOURCES unit/reuse_problem_test.cpp DEPENDS srlv_problem LABELS unit)
 target_compile_definitions(unit_problem PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+srlv_add_test(unit_study_plan SOURCES unit/study_plan_test.cpp DEPENDS srlv_study LABELS unit)
 srlv_add_test(unit_study_sweep SOURCES unit/study_sweep_test.cpp DEPENDS srlv_study srlv_config LABELS unit)
 target_compile_definitions(unit_study_sweep PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 

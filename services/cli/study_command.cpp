@@ -37,7 +37,7 @@ struct StudyOptions {
   int domain = 0;
   unsigned threads = 0;
   std::optional<int> generations;
-  bool json_output = false, quiet = false;
+  bool json_output = false, quiet = false, dry_run = false;
 };
 
 std::string read_file(const fs::path& path, const std::string& what) {
@@ -284,6 +284,15 @@ int run_study(const StudyOptions& o) {
     ids.push_back(campaigns[k]->campaign_id());
   }
 
+  if (o.dry_run) {
+    for (const auto& v : plan.variants) {
+      std::string overrides;
+      for (const auto& [path, value] : v.overrides) overrides += fmt::format(" {}={}", path, value);
+      std::cout << fmt::format("{}:{}{}\n", v.name, overrides.empty() ? " (the base)" : "", overrides);
+    }
+    return kExitOk;
+  }
+
   // One pool of evaluator processes serving every campaign still to run (one partition each).
   std::unique_ptr<coordinator::EvaluatorProcesses> pool;
   if (o.evaluators != 0 && !todo.empty()) {
@@ -361,6 +370,7 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--generations", o->generations, "Generations of every campaign (overrides the study's and the configs')")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", o->json_output, "Print study.json on stdout");
   cmd->add_flag("--quiet", o->quiet, "No progress view");
+  cmd->add_flag("--dry-run", o->dry_run, "Check the study and every variant's problem, write them, list the variants; run nothing");
   cmd->callback([o] {
     const int status = run_study(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);

@@ -284,6 +284,7 @@ EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count,
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (getppid() != parent) _exit(1);  // the parent died before the prctl
       pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+      dup2(STDERR_FILENO, STDOUT_FILENO);  // the evaluator's log on stderr: stdout is the command's (its --json)
       execv(executable.c_str(), argv.data());
       _exit(127);
     }

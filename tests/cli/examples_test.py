@@ -49,7 +49,7 @@ def check_flight(name, flight, altitude_m, inclination_deg, reusable):
 for name in sorted(os.listdir(examples)):
     path = os.path.join(examples, name)
     text = open(path).read()
-    if not name.endswith('.pbtxt') or re.search(r'\bmin:', text):
+    if not name.endswith('.pbtxt') or name.startswith('study_') or re.search(r'\bmin:', text):  # study files: tests/integration
         continue
     altitude_m, inclination_deg = target_of(text)
     with tempfile.TemporaryDirectory() as out_dir:

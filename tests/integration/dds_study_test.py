@@ -110,6 +110,13 @@ for name, line, pattern in [('unknown', 'set { path: "stage[0].engine" value: "5
     check(r.returncode == 2, f'bad {name}: exit {r.returncode}, not 2')
     check(re.search(pattern, r.stderr), f'bad {name}: message {r.stderr!r}')
 
+# The thesis's six studies (examples/study_*.pbtxt): every variant's problem is checked to its end.
+for name in sorted(os.listdir(examples)):
+    if name.startswith('study_') and name.endswith('.pbtxt'):
+        r = subprocess.run([srlv, 'study', '--config', os.path.join(examples, name), '--out', os.path.join(work, 'dry-' + name), '--dry-run'],
+                           capture_output=True, text=True, timeout=60)
+        check(r.returncode == 0 and r.stdout.count('\n') >= 3, f'{name}: --dry-run exit {r.returncode}: {r.stderr[-300:]}')
+
 for f in failures:
     print('FAIL', f)
 print(f'{0 if failures else 1} passed, {1 if failures else 0} failed')

@@ -241,18 +241,24 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
   }
 
   const auto* set_field = Variant::descriptor()->FindFieldByName("set");
+  // The study's own overrides, common to every variant, come first (as a piece of its own).
+  Variant common;
+  *common.mutable_set() = study.set();
+  const std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*> common_piece{&common, &tree};
   // One variant from a list of (variant, its parse tree) pieces: the matrix's levels or one named variant.
   const auto build = [&](std::string name, const std::vector<std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*>>& pieces, int line) {
     PlannedVariant v;
     v.name = std::move(name);
     v.line = line;
     v.config = base->config();
+    auto all = pieces;
+    all.insert(all.begin(), common_piece);
     for (int pass = 0; pass < 2; ++pass)  // the reuse mode first: it clears what it implies
-      for (const auto& [piece, t] : pieces)
+      for (const auto& [piece, t] : all)
         for (int i = 0; i < piece->set_size(); ++i) {
           const auto& o = piece->set(i);
           if (is_mode(o.path()) != (pass == 0)) continue;
-          const int at = line_of(t, set_field, i);
+          const int at = line_of(t, t == &tree ? Study::descriptor()->FindFieldByName("set") : set_field, i);
           if (!o.has_path()) bad(study_file, at, "set", "an override names its path");
           if (!o.has_value() && !o.remove()) bad(study_file, at, o.path(), "an override has a value (or remove: true)");
           if (is_mode(o.path())) clear_mode_defaults(v.config);

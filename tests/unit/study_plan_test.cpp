@@ -1,0 +1,77 @@
+// Study files (common/study/study.hpp): overrides by path on a config, the matrix's variants, and the
+// errors that name the study file, the line and the override path.
+#include <gtest/gtest.h>
+
+#include "srlv/study/study.hpp"
+
+namespace {
+
+using namespace srlv;
+
+const char* kBase = R"(
+mission { payload_mass_kg: 500 }
+stage { kind: LIQUID propellant: LOX_RP1 engines: 9 chamber_pressure_bar { min: 30 max: 200 } }
+stage { kind: LIQUID propellant: LOX_RP1 engines: 1 }
+reuse { mode: RTLS reserved_propellant_fraction: 0.17 }
+cost { recovery_fraction: 0.1 }
+)";
+
+study::StudyPlan plan(const std::string& text) {
+  return study::plan_study(text, "s.pbtxt", [](const std::string&) { return std::string(kBase); });
+}
+
+TEST(StudyPlan, MatrixIsTheCartesianProductInAxisOrder) {
+  const auto p = plan(R"(base: "b"
+axis { name: "a" level { name: "x" } level { name: "y" set { path: "mission.payload_mass_kg" value: "100" } } }
+axis { name: "b" level { name: "1" set { path: "stage[0].engines" value: "1" } } level { name: "9" } level { name: "5" set { path: "stage[0].engines" value: "5" } } })");
+  ASSERT_EQ(p.variants.size(), 6u);
+  EXPECT_EQ(p.variants[0].name, "x_1");
+  EXPECT_EQ(p.variants[5].name, "y_5");
+  EXPECT_EQ(p.variants[5].config.mission().payload_mass_kg(), 100);
+  EXPECT_EQ(p.variants[5].config.stage(0).engines(), 5);
+  EXPECT_EQ(p.variants[1].config.stage(0).engines(), 9);  // the base's
+}
+
+TEST(StudyPlan, OverridesAppendRemoveAndTakeBareNumbersForParameters) {
+  const auto p = plan(R"(base: "b"
+variant { name: "three" set { path: "stage[2]" value: "kind: LIQUID propellant: LOX_LH2 engines: 1" } }
+variant { name: "one" set { path: "stage[1]" remove: true } }
+variant { name: "fixed" set { path: "stage[0].chamber_pressure_bar" value: "97.5" } })");
+  ASSERT_EQ(p.variants.size(), 3u);
+  ASSERT_EQ(p.variants[0].config.stage_size(), 3);
+  EXPECT_EQ(p.variants[0].config.stage(2).propellant(), config::LOX_LH2);
+  EXPECT_EQ(p.variants[1].config.stage_size(), 1);
+  EXPECT_EQ(p.variants[2].config.stage(0).chamber_pressure_bar().value(), 97.5);
+  EXPECT_FALSE(p.variants[2].config.stage(0).chamber_pressure_bar().has_min());
+}
+
+TEST(StudyPlan, ReuseModeClearsWhatTheModeImplies) {
+  const auto p = plan(R"(base: "b"
+variant { name: "drl" set { path: "cost.recovery_fraction" value: "0.3" } set { path: "reuse.mode" value: "DRL" } })");
+  const auto& c = p.variants[0].config;
+  EXPECT_EQ(c.reuse().mode(), config::DRL);
+  EXPECT_FALSE(c.reuse().has_reserved_propellant_fraction());  // DRL's default (10 %) applies
+  EXPECT_EQ(c.cost().recovery_fraction(), 0.3);                 // the variant's own, set after the mode
+}
+
+TEST(StudyPlan, BadOverridesNameTheFileLineAndPath) {
+  const auto error = [](const std::string& text) {
+    try {
+      plan(text);
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\"\n set { path: \"reuse.moda\" value: \"DRL\" } }"),
+            "s.pbtxt:3: reuse.moda: unknown field 'moda' in Reuse");
+  EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\" set { path: \"stage[0].engines\" value: \"2.5\" } }"),
+            "s.pbtxt:2: stage[0].engines: wrong type: '2.5' is not an integer");
+  EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\" set { path: \"stage.engines\" value: \"2\" } }"),
+            "s.pbtxt:2: stage.engines: 'stage' is repeated: name an element, stage[N]");
+  EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\" set { path: \"mission.payload_mass_kg.x\" value: \"2\" } }"),
+            "s.pbtxt:2: mission.payload_mass_kg.x: 'payload_mass_kg' is a value, not a message: nothing inside it");
+  EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v/w\" }"), "s.pbtxt:2: name: 'v/w' cannot name a results folder (letters, digits, '-', '_', '.')");
+}
+
+}  // namespace
