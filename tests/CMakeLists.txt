@@ -80,3 +80,9 @@ add_test(NAME integration_dds_hostile
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_hostile_test.py $<TARGET_FILE:srlv-coordinator>
                  $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_hostile PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+# Process lifecycle and data safety (issue 14): idle evaluator CPU, early errors, a stopped evaluator,
+# a full disk and --resume, a folder that disagrees with its checkpoint, configs that are not files.
+add_test(NAME integration_lifecycle
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/lifecycle_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples
+                 ${PROJECT_SOURCE_DIR}/deploy ${PROJECT_SOURCE_DIR}/idl)
+set_tests_properties(integration_lifecycle PROPERTIES LABELS "integration;fault" TIMEOUT 300)

@@ -54,8 +54,9 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Directory for the results");
   cmd->add_option("--resume", o->resume_dir, "Continue the campaign checkpointed in DIR (same config and seed)");
   cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)");
-  cmd->add_option("--domain", o->domain, "DDS domain id of the campaign");
-  cmd->add_option("--threads", o->threads, "Threads of the in-process evaluation and the return search (default: one per core)");
+  cmd->add_option("--domain", o->domain, "DDS domain id of the campaign (0 to 232)")->check(CLI::Range(0, 232));
+  cmd->add_option("--threads", o->threads, "Threads of the in-process evaluation and the return search (default: one per core; at most 1024)")
+      ->check(CLI::Range(0u, 1024u));
   cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
   cmd->add_option("--generations", o->generations, "Generations (overrides optimizer.generations)");
   cmd->add_flag("--quiet", o->quiet, "No progress line");

@@ -8,14 +8,18 @@
 
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <thread>
 
 #include "bus.hpp"
+#include "durable_file.hpp"
 #include "campaign_evaluators.hpp"
 #include "evaluation.hpp"
 #include "flight_report.hpp"
@@ -74,13 +78,8 @@ void write_checkpoint(const fs::path& dir, const optim::Archipelago& a, std::uin
   }
   c.set_generations_csv_bytes(csv_bytes);
   c.set_elapsed_s(elapsed_s);
-  // Written beside, then renamed: a kill at any moment leaves the last complete checkpoint.
-  const fs::path tmp = dir / "checkpoint.pb.tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f || !c.SerializeToOstream(&f)) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, dir / "checkpoint.pb");
+  // Durable: a kill or a full disk at any moment leaves the last complete checkpoint.
+  write_file_durably(dir / "checkpoint.pb", c.SerializeAsString());
 }
 
 optim::Archipelago::State state_of(const checkpoint::Checkpoint& c) {
@@ -156,13 +155,6 @@ std::string host_name() {
   char name[256] = {};
   gethostname(name, sizeof name - 1);
   return name;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 std::string duration_text(double seconds) {
@@ -251,9 +243,9 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
   s.processes = o.source == EvaluatorSource::threads ? 0 : o.source != EvaluatorSource::local_processes ? 1 : o.processes < 0 ? static_cast<int>(cores) : o.processes;
   s.out = o.out_dir;
   if (s.out.empty()) throw config::ConfigError(o.config_path, 0, "--out", o.command + " needs --out DIR (or --resume DIR)");
-  s.config_text = read_text(o.config_path);
+  s.config_text = config::read_config_file(o.config_path);
   s.config_hash = std::hash<std::string>{}(s.config_text);
-  s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{}", host_name(), getpid(), s.settings.island.seed) : o.campaign;
+  s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", host_name(), getpid(), std::random_device{}()) : o.campaign;  // a nonce: unique
   if (o.source == EvaluatorSource::external) s.dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
   const auto& service = doc->config().service();
   const auto seconds = [&](std::string_view field, double value) {
@@ -333,6 +325,8 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
     } catch (const std::invalid_argument& e) {
       throw config::ConfigError(o.config_path, 0, "--resume", e.what());
     }
+    check_resume_prefix(out / "generations.csv", c.generations_csv_bytes(),
+                        1 + static_cast<std::uint64_t>(c.generation()) * static_cast<std::uint64_t>(settings.islands * settings.island.population));
     fs::resize_file(out / "generations.csv", c.generations_csv_bytes());
     generations.open(out / "generations.csv", std::ios::app);
     elapsed_before_s = c.elapsed_s();
@@ -344,6 +338,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
     generations << '\n';
   }
   const auto started = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(elapsed_before_s));
+  ResultJournal journal(out, o.resume, archipelago.generation());  // the archive's records, on disk
   checkpoint::ResultArchive archive;
   archive.set_config_text(config_text);
   archive.set_seed(settings.island.seed);
@@ -368,15 +363,18 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
         generations << '\n';
       }
     }
-    auto* record = archive.add_generations();
-    record->set_generation(archipelago.generation());
+    checkpoint::GenerationRecord record;
+    record.set_generation(archipelago.generation());
     for (const auto& island : archipelago.islands()) {
-      auto* i = record->add_islands();
+      auto* i = record.add_islands();
       for (const auto& m : island.population()) *i->add_population() = member_message(m);
       i->set_generation(island.generation());
       i->set_evaluations(island.evaluations());
     }
     generations.flush();
+    if (!generations) throw std::runtime_error(fmt::format("cannot write {}: {}", (out / "generations.csv").string(), std::strerror(errno)));
+    sync_file(out / "generations.csv");
+    journal.append(record);
     write_checkpoint(out, archipelago, config_hash, settings.island.seed, static_cast<std::uint64_t>(generations.tellp()),
                      std::chrono::duration<double>(Clock::now() - started).count());
     const auto best = archipelago.best().front();
@@ -413,8 +411,6 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
     reassigned = dds->reassigned();
     dropped = dds->dropped_results();
   }
-  workers.reset();  // stop the evaluator processes
-  bus.reset();
   const auto best = archipelago.best().front();
   if (best.x != best_x) best_eval = launcher.evaluate(best.x);
   config::Config optimum = launcher.filled(best.x);
@@ -512,9 +508,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   *archive.mutable_optimum() = member_message(best);
   archive.set_evaluations(archipelago.evaluations());
   {
-    // A resumed campaign's archive holds the generations since the resume (generations.csv holds all).
-    std::ofstream f(out / "results.pb", std::ios::binary);
-    if (!f || !archive.SerializeToOstream(&f)) throw std::runtime_error("cannot write " + (out / "results.pb").string());
+    journal.write_archive(archive, out / "results.pb");  // the whole campaign, also after a resume
   }
   std::string summary = fmt::format("{}: {} evaluations, {} generations, seed {}, {} threads, {:.1f} s\n\n", o.command, archipelago.evaluations(),
                                     archipelago.generation(), settings.island.seed, threads, result["wall_time_s"].get<double>());
@@ -528,6 +522,8 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   finished.best_price_per_flight = best_eval.price_per_flight;
   finished.best_reaches_orbit = best_eval.fitness_case == problem::FitnessCase::orbit_reached;
   publish(finished);
+  workers.reset();  // the results are written: stop the evaluator processes (SIGTERM, then SIGKILL after 3 s)
+  bus.reset();
   return {result, summary, interrupted};
 }
 

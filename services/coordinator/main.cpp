@@ -27,11 +27,15 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "Directory for the results");
   app.add_option("--resume", resume_dir, "Continue the campaign checkpointed in DIR");
   app.add_option("--campaign", o.campaign, "Campaign id: the evaluators' --campaign")->required();
-  app.add_option("--domain", o.domain, "DDS domain id");
+  app.add_option("--domain", o.domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
   app.add_option("--seed", o.seed, "Random seed");
   app.add_option("--generations", o.generations, "Generations");
   app.add_flag("--quiet", quiet, "No progress line");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input (exit 2), as in srlv
+  }
   if (!resume_dir.empty()) {
     o.out_dir = resume_dir;
     o.resume = true;

@@ -227,9 +227,13 @@ int main(int argc, char** argv) {
   CLI::App app{"srlv-evaluator: evaluates a campaign's candidates over Cyclone DDS"};
   Options o;
   app.add_option("--campaign", o.campaigns, "Campaign id (its partition); repeat to serve several")->required();
-  app.add_option("--domain", o.domain, "DDS domain id");
+  app.add_option("--domain", o.domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
   app.add_option("--threads", o.threads, "Evaluating threads (1 to 1024)")->check(CLI::Range(1u, 1024u));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
+  }
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   try {

@@ -77,11 +77,15 @@ int main(int argc, char** argv) {
   int domain = 0;
   bool once = false, json = false;
   double interval_s = 1.0;
-  app.add_option("--domain", domain, "DDS domain id");
+  app.add_option("--domain", domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
   app.add_flag("--once", once, "Print one snapshot and exit");
   app.add_flag("--json", json, "With --once: the snapshot as JSON");
-  app.add_option("--interval", interval_s, "Seconds between refreshes");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--interval", interval_s, "Seconds between refreshes (0.1 to 3600)")->check(CLI::Range(0.1, 3600.0));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

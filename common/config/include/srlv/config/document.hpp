@@ -1,10 +1,11 @@
 #pragma once
 // A config file parsed from Protobuf text format, with the line of every field, so that every error
-// names the file, the line and the field (DESIGN.md contracts). The text comes from the caller: this
-// library reads no files.
+// names the file, the line and the field (DESIGN.md contracts). The text comes from the caller
+// (read_config_file reads it, bounded); parsing reads no files.
 
 #include <google/protobuf/text_format.h>
 
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,11 @@ class ConfigError : public std::runtime_error {
   std::string field_;
 };
 
+// The text of a config file: a regular file of at most max_bytes (16 MB); a device (/dev/zero), a
+// FIFO, a directory or a larger file is a ConfigError, never an unbounded read.
+inline constexpr std::size_t kMaxConfigBytes = 16u << 20;
+std::string read_config_file(const std::string& path, std::size_t max_bytes = kMaxConfigBytes);
+
 // One step of a path to a field: its name and, for a repeated field, the index.
 struct PathStep {
   std::string_view field;
@@ -40,7 +46,8 @@ std::string to_string(const FieldPath& path);  // e.g. "stage[2].exit_pressure_b
 
 class Document {
  public:
-  // Parses `text`; throws ConfigError at the first syntax error, unknown field or bad value.
+  // Parses `text`; throws ConfigError at the first syntax error, unknown field or bad value, or a
+  // value of the optimizer, reuse_optimizer or service blocks out of its range (NaN and inf too).
   static std::unique_ptr<Document> parse(std::string_view text, std::string file_name);
 
   // A document made in memory (a design filled in by the optimiser): no lines to point at.
