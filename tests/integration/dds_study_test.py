@@ -60,8 +60,9 @@ check(document['variants'][0]['overrides'] == {} or 'stage[0].engines' in json.d
 ranked = [v['price_per_flight'] for v in document['variants'] if v['orbit_reached'] == document['variants'][0]['orbit_reached']]
 check(ranked == sorted(ranked), 'ranked by price')
 
-out_dds, args = run('dds', 2)
+out_dds, args = run('dds', 2, '--json')
 r = subprocess.run(args, env=env, capture_output=True, text=True, timeout=300)
+check(r.returncode != 0 or json.loads(r.stdout) == json.load(open(os.path.join(out_dds, 'study.json'))), 'dds: --json does not print study.json')
 check(r.returncode == 0, f'dds: exit {r.returncode}: {r.stderr[-400:]}')
 check(r.returncode != 0 or table(out_dds) == reference, 'dds: study.csv differs from the one on threads')
 
