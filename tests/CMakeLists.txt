@@ -86,3 +86,7 @@ add_test(NAME integration_lifecycle
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/lifecycle_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples
                  ${PROJECT_SOURCE_DIR}/deploy ${PROJECT_SOURCE_DIR}/idl)
 set_tests_properties(integration_lifecycle PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+# A deterministic fuzz sample of the config reader (issue 14): exit 0 or 2, never a crash or a hang.
+add_test(NAME cli_config_fuzz
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_fuzz_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli_config_fuzz PROPERTIES LABELS cli TIMEOUT 300)

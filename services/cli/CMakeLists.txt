@@ -13,3 +13,10 @@ target_link_libraries(srlv_cli PUBLIC srlv_reports srlv_problem srlv_campaign sr
 
 add_executable(srlv main.cpp)
 target_link_libraries(srlv PRIVATE srlv_cli srlv_warnings)
+# `srlv --version`: the project version and the git commit of the configured tree.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SRLV_GIT_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SRLV_GIT_COMMIT)
+  set(SRLV_GIT_COMMIT unknown)
+endif()
+target_compile_definitions(srlv PRIVATE SRLV_VERSION="${PROJECT_VERSION}" SRLV_GIT_COMMIT="${SRLV_GIT_COMMIT}")

@@ -12,6 +12,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"srlv: design, price and optimise small reusable launch vehicles"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("srlv ") + SRLV_VERSION + " (git " + SRLV_GIT_COMMIT + ")");
   srlv::cli::add_vehicle_command(app);
   srlv::cli::add_cost_command(app);
   srlv::cli::add_simulate_command(app);

@@ -195,10 +195,21 @@ std::string progress_line(const ProgressEvent& e) {
                      e.best_reaches_orbit ? "orbit" : "     ", 100.0 * e.feasible_fraction, duration_text(e.seconds_left));
 }
 
+TerminalProgress::TerminalProgress(std::ostream& out, std::chrono::seconds every)
+    : out_(out), terminal_((&out == &std::cerr && isatty(2)) || (&out == &std::cout && isatty(1))), every_(every) {}
+
 void TerminalProgress::operator()(const ProgressEvent& e) {
   using K = ProgressEvent::Kind;
   if (e.kind == K::finished) return close();
   const bool rewritten = e.kind == K::generation || e.kind == K::return_search;
+  if (rewritten && !terminal_) {  // not a terminal: a whole line now and then
+    const auto now = Clock::now();
+    if (last_line_ == Clock::time_point{} || now - last_line_ >= every_) {
+      out_ << progress_line(e) << '\n' << std::flush;
+      last_line_ = now;
+    }
+    return;
+  }
   if (open_ && (!rewritten || e.kind != kind_)) close();
   if (rewritten) {
     out_ << '\r' << progress_line(e) << std::flush;

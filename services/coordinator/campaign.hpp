@@ -9,6 +9,7 @@
 // campaign, nor of which kind, nor on an interruption resumed from the checkpoint.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -67,7 +68,9 @@ std::string progress_line(const ProgressEvent& e);
 // rewritten in place (\r), the other events on lines of their own.
 class TerminalProgress {
  public:
-  explicit TerminalProgress(std::ostream& out) : out_(out) {}
+  // On a terminal the progress line is rewritten in place ('\r'); elsewhere (a log file, a pipe) a
+  // full line is printed every `every` instead, so that a log never holds one line of megabytes.
+  explicit TerminalProgress(std::ostream& out, std::chrono::seconds every = std::chrono::seconds(10));
   ~TerminalProgress() { close(); }
   void operator()(const ProgressEvent& e);
   void close();  // ends the line being rewritten
@@ -75,6 +78,9 @@ class TerminalProgress {
  private:
   std::ostream& out_;
   bool open_ = false;
+  bool terminal_ = false;
+  std::chrono::seconds every_;
+  std::chrono::steady_clock::time_point last_line_{};
   ProgressEvent::Kind kind_ = ProgressEvent::Kind::generation;
 };
 

@@ -11,7 +11,8 @@ domain over loopback:
 - --resume refuses (exit 2) a folder that disagrees with its checkpoint: generations.csv missing,
   short, or a crafted generations_csv_bytes of 1 TB (protoc re-encodes the checkpoint), and the
   file is never resized to it;
-- a config that is /dev/zero, a FIFO or over 16 MB, and --threads 100000, exit 2 within seconds.
+- a config that is /dev/zero, a FIFO or over 16 MB, and --threads 100000, exit 2 within seconds;
+- progress into a pipe is whole lines (no carriage returns); srlv --version names version and commit.
 Usage: lifecycle_test.py SRLV EXAMPLES_DIR DEPLOY_DIR IDL_DIR"""
 import json, os, random, re, resource, signal, subprocess, sys, tempfile, time
 
@@ -168,6 +169,13 @@ for name, args in [('/dev/zero', ['--config', '/dev/zero']), ('a FIFO', ['--conf
         check(r.returncode == 2, f'{name}: exit {r.returncode}, not 2: {r.stderr[-200:]}')
     except subprocess.TimeoutExpired:
         check(False, f'{name}: hung')
+
+# Progress into a pipe: whole lines, no carriage returns; and srlv --version.
+r = subprocess.run([srlv, 'optimize', '--config', problem, '--out', os.path.join(work, 'piped'), '--evaluators', '0'], env=env,
+                   capture_output=True, text=True, timeout=180)
+check(r.returncode == 0 and 'gen ' in r.stderr and '\r' not in r.stderr, f'progress into a pipe: exit {r.returncode}, {r.stderr[:200]!r}')
+r = subprocess.run([srlv, '--version'], capture_output=True, text=True, timeout=10)
+check(r.returncode == 0 and re.match(r'srlv \d+\.\d+\.\d+ \(git \w+\)', r.stdout), f'srlv --version: {r.returncode} {r.stdout!r}')
 
 idle_s = time.time() - idle_t0
 if idle_s < 10:
