@@ -34,12 +34,13 @@ double nose_first_axial(const SlenderBody& b, const FlowConditions& f) {
 
 double skin_friction_coefficient(double reynolds, double mach, double relative_roughness) {
   if (reynolds < 1e4) return 1.48e-2;
-  const double smooth_root = 1.50 * std::log(reynolds) - 5.6;
+  const double log_reynolds = std::log(reynolds);
+  const double smooth_root = 1.50 * log_reynolds - 5.6;
   double cf = 1.0 / (smooth_root * smooth_root);  // turbulent, smooth
-  const double critical = 51.0 * std::pow(relative_roughness, -1.039);
-  const double rough = 0.032 * std::pow(relative_roughness, 0.2);
-  const bool roughness_limited = reynolds > critical;
-  if (roughness_limited) cf = rough;
+  // Roughness-limited above the critical Reynolds number 51 (k/L)^-1.039, compared in logarithms.
+  const double log_roughness = std::log(relative_roughness);
+  const bool roughness_limited = log_reynolds > std::log(51.0) - 1.039 * log_roughness;
+  if (roughness_limited) cf = 0.032 * std::exp(0.2 * log_roughness);  // 0.032 (k/L)^0.2
   if (mach < 1.0) return cf * (1 - 0.1 * mach * mach);
   const double turbulent = cf / std::pow(1 + 0.15 * mach * mach, 0.58);
   return roughness_limited ? std::max(turbulent, cf / (1 + 0.18 * mach * mach)) : turbulent;
