@@ -5,6 +5,8 @@
 #include <sundials/sundials_context.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -28,6 +30,21 @@ struct Integration {
   const PropagationContext& context;
   std::vector<Root> roots;
   long rhs_calls = 0;
+  // The conditions of the last state asked for. The method's last stage, the root functions and
+  // the record all look at the end of a step, the same (t, y) (Dormand-Prince is first same as
+  // last): computed once there. Exact comparison, so the results do not change.
+  double last_t = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 7> last_y{};
+  FlightConditions last;
+
+  const FlightConditions& conditions_at(double t, const double* y) {
+    if (!(t == last_t && std::equal(last_y.begin(), last_y.end(), y))) {
+      last = flight_conditions(phase, context, t, Vec3(y[0], y[1], y[2]), Vec3(y[3], y[4], y[5]), y[6]);
+      last_t = t;
+      std::copy(y, y + 7, last_y.begin());
+    }
+    return last;
+  }
 };
 
 Vec3 horizontal(const LocalFrame& f, double heading_rad) {
@@ -43,7 +60,7 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   double* d = N_VGetArrayPointer(ydot);
   const Vec3 r(s[0], s[1], s[2]), v(s[3], s[4], s[5]);
   const double m = s[6];
-  const auto c = flight_conditions(in.phase, in.context, t, r, v, m);
+  const auto& c = in.conditions_at(t, s);
   const Vec3 a = gravity_mps2(in.context.earth, r) + (c.thrust_N * c.body_axis + c.aerodynamic_force_N) / m;
   d[0] = v.x(), d[1] = v.y(), d[2] = v.z();
   d[3] = a.x(), d[4] = a.y(), d[5] = a.z();
@@ -78,7 +95,7 @@ int roots_fn(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   auto& in = *static_cast<Integration*>(user);
   const double* s = N_VGetArrayPointer(y);
   const Vec3 r(s[0], s[1], s[2]), v(s[3], s[4], s[5]);
-  const auto c = flight_conditions(in.phase, in.context, t, r, v, s[6]);
+  const auto& c = in.conditions_at(t, s);
   for (std::size_t i = 0; i < in.roots.size(); ++i) g[i] = root_value(in.roots[i], in.phase, in.context, c, t, r, v, s[6]);
   return 0;
 }
@@ -302,7 +319,7 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
   }
   const auto observe = [&](double t) {
     const Vec3 r(y[0], y[1], y[2]), v(y[3], y[4], y[5]);
-    const auto c = flight_conditions(phase, ctx, t, r, v, y[6]);
+    const auto c = in.conditions_at(t, y);
     record.max_dynamic_pressure_Pa = std::max(record.max_dynamic_pressure_Pa, c.dynamic_pressure_Pa);
     record.max_axial_acceleration_g = std::max(record.max_axial_acceleration_g, c.axial_acceleration_g);
     if (history) history->samples.push_back(sample_of(phase, ctx, t, r, v, y[6]));
