@@ -48,6 +48,24 @@ TEST(DesignSpace, TheFreeParametersInSchemaOrder) {
   EXPECT_THROW(space.fill(doc->config(), std::vector<double>(3, 0.0)), std::invalid_argument);
 }
 
+TEST(DesignSpace, AbsurdBoundsAreRefusedWithTheirLine) {
+  // A bound of 2^64 (a fuzzed config once hung the search) or infinity is a typing error: exit 2,
+  // file:line:field, before any evaluation.
+  const auto doc = reference_problem();
+  for (const std::string bad : {"18446744073709551615", "inf", "-1e300"}) {
+    auto text = doc->config().DebugString();
+    const std::string from = "max: 90\n";
+    text.replace(text.find(from), from.size(), "max: " + bad + "\n");
+    try {
+      DesignSpace(*config::Document::parse(text, "bounds.pbtxt"), Scope::vehicle_and_ascent);
+      ADD_FAILURE() << bad << ": accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.field(), "stage[1].pitch_deg[1]") << e.what();
+      EXPECT_GT(e.line(), 0) << e.what();
+    }
+  }
+}
+
 TEST(LauncherProblem, FitnessCasesOfEquations6_1To6_7) {
   const auto doc = reference_problem();
   const LauncherProblem problem(*doc);

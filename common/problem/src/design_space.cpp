@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace srlv::problem {
 namespace {
@@ -41,6 +42,11 @@ DesignSpace::DesignSpace(const config::Document& doc, Scope scope, std::vector<s
         auto path = where;
         path.push_back({f->name(), index});
         if (!p->has_min() || !p->has_max()) doc.fail(path, "a free parameter needs both min and max");
+        // Every design parameter is a physical size, angle, time, pressure or ratio: bounds beyond a
+        // billion of their units are typing errors (and overflow the search's arithmetic).
+        constexpr double kLargestBound = 1e9;
+        if (!(std::abs(p->min()) <= kLargestBound && std::abs(p->max()) <= kLargestBound))
+          doc.fail(path, fmt::format("min {} and max {} must be finite and within +-1e9", p->min(), p->max()));
         if (!(p->min() <= p->max())) doc.fail(path, fmt::format("min {} is above max {}", p->min(), p->max()));
         if (p->has_value()) doc.fail(path, "is both fixed (value) and free (min/max)");
         entries_.push_back({stage, f->number(), index});
