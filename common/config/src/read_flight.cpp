@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/constants.hpp"
 
 namespace srlv::config {
@@ -189,8 +190,7 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
 void check_flight_inputs(const Document& doc) {
   const auto& c = doc.config();
   VehicleDesign probe;
-  const auto mode = c.reuse().mode();
-  probe.reuse.mode = mode == RTLS ? ::srlv::ReuseMode::rtls : mode == DRL ? ::srlv::ReuseMode::drl : ::srlv::ReuseMode::expendable;
+  probe.reuse = read_reuse(doc);
   probe.stages.resize(1);
   probe.stages.front().engines = c.stage_size() > 0 && c.stage(0).has_engines() ? c.stage(0).engines() : 1;
   read_flight_inputs(doc, probe, ReturnInputs::check);

@@ -127,6 +127,9 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
   return d;
 }
 
+
+}  // namespace
+
 ReuseDesign read_reuse(const Document& doc) {
   ReuseDesign r;
   if (!doc.config().has_reuse()) return r;
@@ -142,8 +145,6 @@ ReuseDesign read_reuse(const Document& doc) {
   if (r.mode == ::srlv::ReuseMode::expendable) r.reserved_propellant_fraction = 0;
   return r;
 }
-
-}  // namespace
 
 VehicleModelConstants read_model_constants(const Document& doc) {
   VehicleModelConstants k;

@@ -126,7 +126,6 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
     burn.engine = &stage.engine;
     burn.attitude = Attitude::pitch_program;
     burn.start_time_s = burn_start_s;
-    burn.heading_rad = out.launch_azimuth_rad;
     burn.guidance = plane;
     if (k + 1 == n && mission.cutoff == UpperStageCutoff::target_energy)
       burn.cutoff_specific_energy_Jpkg = -earth.gravitational_parameter / (2 * (earth.radius_m + mission.target_altitude_m));

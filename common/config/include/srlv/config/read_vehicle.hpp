@@ -16,4 +16,8 @@ VehicleModelConstants read_model_constants(const Document& doc);
 // chamber pressure and mixture ratio within the propellant data, a propellant that suits the kind.
 VehicleDesign read_vehicle_design(const Document& doc, const PropellantCatalog& propellants);
 
+// The reuse block alone (mode, reserved propellant, reuse hardware): fixed fields only, so it reads
+// from a problem with free parameters too.
+ReuseDesign read_reuse(const Document& doc);
+
 }  // namespace srlv::config
