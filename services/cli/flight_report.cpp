@@ -49,7 +49,7 @@ nlohmann::json flight_json(const FlightResult& f) {
                           {"final_inclination_deg", a.final_orbit.inclination_rad * 180 / kPi},
                           {"final_periapsis_altitude_m", a.final_orbit.periapsis_altitude_m},
                           {"final_apoapsis_altitude_m", a.final_orbit.apoapsis_altitude_m},
-                          {"cutoff_time_s", a.cutoff_time_s},
+                          {"cutoff_time_s", a.final_time_s},
                           {"propellant_left_kg", a.propellant_left_kg},
                           {"orbit_reached", a.orbit_reached},
                           {"violations", violations_json(a.violations)},
@@ -94,7 +94,7 @@ std::string flight_text(const FlightResult& f) {
   t.add_row({"max dynamic pressure [kPa]", fixed(a.max_dynamic_pressure_Pa / 1e3, 2)});
   t.add_row({"max axial acceleration [g]", fixed(a.max_axial_acceleration_g, 2)});
   t.add_row({"final altitude [km]", fixed(a.final_altitude_m / 1e3, 2)});
-  t.add_row({"top-stage cutoff [s]", fixed(a.cutoff_time_s, 1)});
+  t.add_row({"top-stage cutoff [s]", fixed(a.final_time_s, 1)});
   t.add_row({"top-stage propellant left [kg]", fixed(a.propellant_left_kg, 0)});
   t.add_row({"final periapsis / apoapsis [km]", fmt::format("{:.1f} / {:.1f}", a.final_orbit.periapsis_altitude_m / 1e3,
                                                              a.final_orbit.apoapsis_altitude_m / 1e3)});

@@ -82,10 +82,10 @@ TEST_F(Ascent, TheTopStageCutsOffOnTheTargetEnergy) {
   ASSERT_TRUE(a.outcome == FlightOutcome::orbit_reached || a.outcome == FlightOutcome::orbit_not_reached) << a.reason;
   EXPECT_NEAR(a.final_orbit.semi_major_axis_m, earth.radius_m + m.target_altitude_m, 1.0);
   EXPECT_GT(a.propellant_left_kg, 1000.0);
-  EXPECT_NEAR(a.cutoff_time_s, a.final_time_s, 1e-9);
   m.cutoff = UpperStageCutoff::burnout;
   const auto burnout = simulate_ascent(falcon9, m, FlightSettings{});
   EXPECT_LT(burnout.propellant_left_kg, 1.0);
+  EXPECT_LT(a.final_time_s, burnout.final_time_s - 10);  // the cutoff comes before burn-out
   EXPECT_GT(burnout.final_orbit.semi_major_axis_m, a.final_orbit.semi_major_axis_m + 100e3);
 }
 
@@ -128,8 +128,9 @@ TEST(OrbitFitness, ThePeriapsisPullsTowardARealOrbit) {
   underground.final_orbit = {earth.radius_m + 300e3, 0.09, 0.0, -300e3, 900e3};
   higher.final_orbit = {earth.radius_m + 300e3, 0.09, 0.0, 100e3, 900e3};
   EXPECT_LT(problem::orbit_not_reached_fitness(m, earth, higher), problem::orbit_not_reached_fitness(m, earth, underground));
-  // Both stay above every orbit-reaching fitness (case 4 starts at -1e10).
-  EXPECT_GT(problem::orbit_not_reached_fitness(m, earth, higher), -1e9);
+  // Both within case 3's range: -1e6 (s_a + s_e + s_p) p with s_a <= 2, s_e <= 1, s_p <= 1, p <= 16.
+  EXPECT_GE(problem::orbit_not_reached_fitness(m, earth, higher), -1e6 * 4 * 16);
+  EXPECT_LT(problem::orbit_not_reached_fitness(m, earth, underground), 0.0);
   m.criterion = OrbitCriterion::thesis;
   EXPECT_EQ(problem::orbit_not_reached_fitness(m, earth, higher), problem::orbit_not_reached_fitness(m, earth, underground));
 }

@@ -185,7 +185,7 @@ TEST_F(VacuumReturn, ReentryBurnEndsAtItsTargetSpeed) {
   EXPECT_NEAR(d.reentry_end_speed_mps, 1000, 1e-2);
   const auto eq = engines(3, 35e3);
   const double m_s = inert_kg() + propellant_kg;
-  const double u_s = d.reentry_start_speed_mps;
+  const double u_s = std::sqrt(v0_mps * v0_mps + 2 * engines(1, 45e3).g_mps2 * 10e3);  // free fall from 50 to 40 km
   const double t = bisect([&](double x) { return eq.speed_mps(u_s, m_s, x) - 1000; }, 0.0, 30.0);
   EXPECT_TRUE(within_relative(plan.reentry_start_altitude_m - d.reentry_end_altitude_m, eq.fallen_m(u_s, m_s, t), 1e-3));
   EXPECT_GT(d.reentry_end_altitude_m, plan.reentry_end_altitude_m);
@@ -206,7 +206,7 @@ TEST_F(VacuumReturn, ReentryBurnThatStopsTheStageIsInfeasible) {
   EXPECT_NE(d.reason.find("infeasible"), std::string::npos) << d.reason;
   const auto eq = engines(3, 40e3);
   const double m_s = inert_kg() + propellant_kg;
-  const double u_s = d.reentry_start_speed_mps;
+  const double u_s = std::sqrt(v0_mps * v0_mps + 2 * engines(1, 42.5e3).g_mps2 * 5e3);  // free fall from 45 to 40 km
   const double t = eq.time_to_stop_s(u_s, m_s, 60.0);
   EXPECT_TRUE(within_relative(plan.reentry_start_altitude_m - d.reentry_end_altitude_m, eq.fallen_m(u_s, m_s, t), 1e-3));
   EXPECT_NEAR(d.landing_altitude_m + kSite_m, d.reentry_end_altitude_m, 1e-6);

@@ -176,7 +176,6 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
       }
     }
     if (k + 1 == n) {
-      out.cutoff_time_s = s.t_s;
       out.propellant_left_kg = std::max(0.0, s.mass_kg - burn.min_mass_kg);
       break;
     }

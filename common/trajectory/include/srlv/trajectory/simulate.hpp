@@ -159,10 +159,9 @@ struct AscentResult {
   double meco_time_s = 0, meco_altitude_m = 0, meco_downrange_m = 0, meco_speed_mps = 0;
   double max_dynamic_pressure_Pa = 0;
   double max_axial_acceleration_g = 0;
-  double final_time_s = 0, final_altitude_m = 0;
+  double final_time_s = 0, final_altitude_m = 0;  // at the top stage's engine cutoff
   OrbitalElements final_orbit;
   double launch_azimuth_rad = 0;              // ground-relative heading at lift-off, clockwise from north
-  double cutoff_time_s = 0;                   // the top stage's engine cutoff
   double propellant_left_kg = 0;              // the top stage's usable propellant left at cutoff
   bool orbit_reached = false;                 // by the mission's criterion
   std::vector<Violation> violations;      // the first of each kind, in time order
