@@ -48,14 +48,19 @@ double engine_cluster_diameter_m(int engines, double exit_diameter_m) {
   // A ring of n - 1 around a central exit: the ring at least d from the centre.
   best = std::min(best, 2.0 * std::max(d, ring_radius(engines - 1)) + d);
   // A hexagonal pattern (spacing d) around a central exit: the n lattice points nearest the centre.
-  if (engines > 7) {
+  // Their squared distances |i a + j b|^2 / d^2 (a, b 60 degrees apart), sorted once and kept for
+  // the 469 nearest (as many as 12 hexagonal rings hold), more exits than any launcher here.
+  static const std::vector<double> lattice_r2 = [] {
+    constexpr int kRings = 12;
     std::vector<double> r2;
-    const int rings = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(engines)))) + 1;
-    for (int i = -rings; i <= rings; ++i)
-      for (int j = -rings; j <= rings; ++j) r2.push_back(i * i + j * j + i * j);  // |i a + j b|^2 / d^2, 60 degrees apart
-    std::nth_element(r2.begin(), r2.begin() + (engines - 1), r2.end());
-    best = std::min(best, 2.0 * d * std::sqrt(r2[static_cast<std::size_t>(engines - 1)]) + d);
-  }
+    for (int i = -2 * kRings; i <= 2 * kRings; ++i)
+      for (int j = -2 * kRings; j <= 2 * kRings; ++j) r2.push_back(i * i + j * j + i * j);
+    std::sort(r2.begin(), r2.end());
+    r2.resize(3 * kRings * (kRings + 1) + 1);
+    return r2;
+  }();
+  if (engines > 7 && static_cast<std::size_t>(engines) <= lattice_r2.size())
+    best = std::min(best, 2.0 * d * std::sqrt(lattice_r2[static_cast<std::size_t>(engines - 1)]) + d);
   return best;
 }
 
