@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <vector>
+#include <string_view>
 
 #include "srlv/core/csv.hpp"
 #include "srlv/core/error.hpp"
@@ -13,15 +13,24 @@ namespace {
 
 constexpr int kModelYear = 2015;
 
+// The embedded tables, parsed once (pricing under the THESIS convention converts in every evaluation).
+const CsvTable& table(const char* path) {
+  static const CsvTable inflation(data::embedded_file("cost/inflation.csv"), "cost/inflation.csv");
+  static const CsvTable rates(data::embedded_file("cost/exchange_rates.csv"), "cost/exchange_rates.csv");
+  if (std::string_view(path) == "cost/inflation.csv") return inflation;
+  if (std::string_view(path) == "cost/exchange_rates.csv") return rates;
+  throw InputError(fmt::format("no money table {}", path));
+}
+
 double lookup(const char* path, const char* column, int year) {
-  const CsvTable t(data::embedded_file(path), path);
+  const CsvTable& t = table(path);
   for (std::size_t r = 0; r < t.rows(); ++r)
     if (static_cast<int>(t.number(r, "year")) == year) return t.number(r, column);
   throw InputError(fmt::format("no {} for {} in {}", column, year, path));
 }
 
 int year_bound(const char* path, bool last) {
-  const CsvTable t(data::embedded_file(path), path);
+  const CsvTable& t = table(path);
   int y = static_cast<int>(t.number(0, "year"));
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const int v = static_cast<int>(t.number(r, "year"));
@@ -43,22 +52,7 @@ int MoneyConverter::last_year(const std::string& currency) {
 }
 
 double keur2015_to_output_factor(const std::string& currency, int year) {
-  // The tables parsed once: pricing under the THESIS convention needs the factor in every evaluation.
-  struct Factor {
-    std::string currency;
-    int year;
-    double factor;
-  };
-  static const std::vector<Factor> factors = [] {
-    std::vector<Factor> out;
-    for (const char* c : {"USD", "EUR"})
-      for (int y = MoneyConverter::first_year(c); y <= MoneyConverter::last_year(c); ++y)
-        out.push_back({c, y, MoneyConverter(c, y).from_keur2015(1.0)});
-    return out;
-  }();
-  for (const auto& f : factors)
-    if (f.year == year && f.currency == currency) return f.factor;
-  return MoneyConverter(currency, year).from_keur2015(1.0);  // throws the converter's InputError
+  return MoneyConverter(currency, year).from_keur2015(1.0);
 }
 
 MoneyConverter::MoneyConverter(std::string currency, int year) : currency_(std::move(currency)), year_(year) {
