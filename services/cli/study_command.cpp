@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "campaign.hpp"
+#include "bus.hpp"
 #include "campaign_evaluators.hpp"
 #include "commands.hpp"
 #include "optimize.hpp"
@@ -52,12 +53,6 @@ json read_json(const fs::path& path) {
   std::ifstream in(path);
   if (!in) return nullptr;
   return json::parse(in, nullptr, false);
-}
-
-std::string host_name() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
 }
 
 // The study's one progress view: campaigns done, running, queued, and the best so far of each.
@@ -246,7 +241,7 @@ int run_study(const StudyOptions& o) {
   const auto generations = o.generations ? o.generations : plan.generations;
 
   // Each variant's problem as a config file of its own, and its campaign, checked before any runs.
-  const std::string prefix = fmt::format("study-{}-{}", host_name(), getpid());
+  const std::string prefix = fmt::format("study-{}-{}", wire::host_name(), getpid());
   std::vector<std::unique_ptr<coordinator::Campaign>> campaigns(plan.variants.size());
   std::vector<std::size_t> todo;
   std::vector<std::string> ids, names;

@@ -151,12 +151,6 @@ constexpr const char* kLoopbackConfig =
     "<MaxAutoParticipantIndex>60</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
     "<LeaseDuration>3s</LeaseDuration></Discovery></Domain></CycloneDDS>";
 
-std::string host_name() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
-
 std::string duration_text(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
   return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
@@ -256,7 +250,7 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
   if (s.out.empty()) throw config::ConfigError(o.config_path, 0, "--out", o.command + " needs --out DIR (or --resume DIR)");
   s.config_text = config::read_config_file(o.config_path);
   s.config_hash = std::hash<std::string>{}(s.config_text);
-  s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", host_name(), getpid(), std::random_device{}()) : o.campaign;  // a nonce: unique
+  s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", wire::host_name(), getpid(), std::random_device{}()) : o.campaign;  // a nonce: unique
   if (o.source == EvaluatorSource::external) s.dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
   const auto& service = doc->config().service();
   const auto seconds = [&](std::string_view field, double value) {

@@ -36,12 +36,6 @@ struct Options {
   unsigned threads = 1;
 };
 
-std::string host_name() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
-
 // One campaign this evaluator serves: its own partition, its own problem.
 //
 // Whose problem: any participant can publish a Problem in the partition. The evaluator keeps the
@@ -60,7 +54,6 @@ struct Served {
   std::unique_ptr<srlv::config::Document> doc;
   std::unique_ptr<srlv::problem::LauncherProblem> launcher;
   std::vector<srlv::wire::AssignmentMessage> waiting;  // assignments that overtook their problem
-  bool refused = false;  // the owner's problem cannot be served: answer with errors
   long ignored = 0;      // assignments and problems not believed
 };
 
@@ -104,7 +97,6 @@ void prune(Served& c, const std::string& id) {
     c.owner_hash = 0;
     c.launcher.reset();
     c.doc.reset();
-    c.refused = false;
   }
 }
 
@@ -116,7 +108,6 @@ bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMe
   c.owner = a.sender;
   c.owner_hash = a.problem_hash;
   c.launcher.reset();
-  c.refused = true;
   if (p->second.model_version != wire::model_version()) {
     spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign, p->second.model_version,
                   wire::model_version());
@@ -125,7 +116,6 @@ bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMe
   try {
     c.doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
     c.launcher = std::make_unique<problem::LauncherProblem>(*c.doc, problem::launcher_settings_of(*c.doc));
-    c.refused = false;
   } catch (const std::exception& e) {
     spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, c.campaign, e.what());
   }
@@ -191,13 +181,13 @@ void serve_assignments(Served& c, const std::string& id, srlv::optim::ThreadPool
 
 int serve(const Options& o) {
   using namespace srlv;
-  const std::string id = fmt::format("{}:{}", host_name(), getpid());
+  const std::string id = fmt::format("{}:{}", wire::host_name(), getpid());
   std::vector<Served> served;
   for (const auto& campaign : o.campaigns) {
     Served c;
     c.bus = std::make_unique<wire::Bus>(o.domain, campaign, wire::Role::evaluator);
     c.campaign = campaign;
-    c.status = {id, host_name(), getpid(), o.threads, 0, wire::model_version(), campaign, true};
+    c.status = {id, wire::host_name(), getpid(), o.threads, 0, wire::model_version(), campaign, true};
     c.bus->publish(c.status);
     served.push_back(std::move(c));
   }

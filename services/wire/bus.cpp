@@ -52,6 +52,12 @@ void take_all(dds_entity_t reader, F&& on) {
 
 std::string model_version() { return "srlv-model-1"; }
 
+std::string host_name() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
 struct Bus::Entities {
   dds_entity_t participant = 0, publisher = 0, subscriber = 0, waitset = 0, guard = 0;
   dds_entity_t problem_topic = 0, assignment_topic = 0, result_topic = 0, status_topic = 0, progress_topic = 0;
@@ -94,9 +100,7 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
   e.campaign = campaign;
   std::random_device random;
   e.nonce = (static_cast<std::uint64_t>(random()) << 32) ^ random();
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  e.coordinator_id = std::string(host) + ":" + std::to_string(getpid()) + ":" + std::to_string(e.nonce);
+  e.coordinator_id = host_name() + ":" + std::to_string(getpid()) + ":" + std::to_string(e.nonce);
   try {
     e.participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
     const std::string partition = role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign;

@@ -24,6 +24,8 @@ namespace srlv::wire {
 
 // The version an evaluator must share with its coordinator.
 std::string model_version();
+// This machine's host name (for evaluator and campaign ids).
+std::string host_name();
 
 // A participant on the bus (0: unknown, its writer is no longer matched).
 using Sender = std::uint64_t;
