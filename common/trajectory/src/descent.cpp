@@ -8,8 +8,8 @@
 // ends the return there as infeasible; it never hovers. The altitudes reported are the ones flown.
 //
 // The landing-burn start, when free, is solved so that the stage stops at the ground: a coarse scan
-// of the range from the top down brackets the root of a signed miss, then Illinois (regula falsi)
-// narrows it. The flight down to a landing-burn start is the same for every start below it, so it
+// of the range from the bottom up brackets the root of a signed miss, then regula falsi
+// (Anderson-Bjorck) narrows it. The flight down to a landing-burn start is the same for every start below it, so it
 // is flown once: every trial resumes from the state stored where the stage descended through the
 // scan altitude just above it (the bracket's top) and flies only its own fall and landing burn.
 #include <fmt/format.h>
@@ -372,7 +372,9 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
   rhs += path.record.rhs_evaluations;
   // The coarse scan, bottom up (the cheaper trials, short burns): the first start that stops the
   // stage above the ground (positive miss) above one that reaches it too fast closes the bracket.
-  int k = kScanPoints - 1;
+  // Starts below the lowest stored state are not scanned: the return ended above them, the same for
+  // each, so the first of them stands for all.
+  int k = std::min(kScanPoints - 1, static_cast<int>(at.size()));
   double f_below = 0;
   bool bracketed = false;
   Progress top;
@@ -384,8 +386,7 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
       land(rc, p);
       rhs += p.record.rhs_evaluations - at[k].record.rhs_evaluations;
       t = keep({result_of(rc, p), miss_of(rc, p), via_scan(k), scan[k]});
-    } else {  // the return ended above this start, the same for every start below it
-      if (k != static_cast<int>(at.size())) continue;
+    } else {  // the return ended above this start
       t = keep({result_of(rc, path), miss_of(rc, path), via_scan(k), scan[k]});
     }
     if (!t.d.flown) break;
