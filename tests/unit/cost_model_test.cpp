@@ -1,6 +1,8 @@
 // The composition of the cost model (Eq. 5.9-5.10, section 5.1.4's reuse terms) on one vehicle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -173,21 +175,19 @@ TEST_F(CostModel, ThesisDividesTheReusedStageTwice) {
   const auto corrected = price_vehicle(v, p, cers, catalog);
   p.convention = CostConvention::thesis;
   const auto thesis = price_vehicle(v, p, cers, catalog);
-  for (std::size_t i = 0; i < corrected.items.size(); ++i)
-    if (corrected.items[i].item.name == "oxidizer_tank" && corrected.items[i].item.stage == 0) {
-      EXPECT_TRUE(within_relative(thesis.items[i].manufacturing.value, corrected.items[i].manufacturing.value / 4, 1e-12));
-    }
+  const auto item_named = [](const CostBreakdown& c, const std::string& name, std::size_t stage) {
+    const auto it = std::find_if(c.items.begin(), c.items.end(), [&](const auto& i) { return i.item.name == name && i.item.stage == stage; });
+    return it == c.items.end() ? nullptr : &*it;
+  };
+  const auto* tank = item_named(corrected, "oxidizer_tank", 0);
+  const auto* tank_thesis = item_named(thesis, "oxidizer_tank", 0);
+  ASSERT_TRUE(tank && tank_thesis);
+  EXPECT_TRUE(within_relative(tank_thesis->manufacturing.value, tank->manufacturing.value / 4, 1e-12));
   // The fairing: CORRECTED builds one every flight (on the top stage); THESIS amortises it with stage 1.
-  for (const auto& i : corrected.items) {
-    if (i.item.name == "payload_fairing") {
-      EXPECT_EQ(i.item.stage, 1U);
-    }
-  }
-  for (const auto& i : thesis.items) {
-    if (i.item.name == "payload_fairing") {
-      EXPECT_EQ(i.item.stage, 0U);
-    }
-  }
+  EXPECT_NE(item_named(corrected, "payload_fairing", 1), nullptr);
+  EXPECT_EQ(item_named(corrected, "payload_fairing", 0), nullptr);
+  EXPECT_NE(item_named(thesis, "payload_fairing", 0), nullptr);
+  EXPECT_EQ(item_named(thesis, "payload_fairing", 1), nullptr);
 }
 
 TEST_F(CostModel, ParametersOutOfRangeAreRefused) {
