@@ -10,6 +10,7 @@ srlv_add_test(unit_propulsion SOURCES unit/propulsion_test.cpp DEPENDS srlv_prop
 srlv_add_test(unit_structures SOURCES unit/structures_test.cpp DEPENDS srlv_structures LABELS unit)
 srlv_add_test(unit_vehicle SOURCES unit/vehicle_test.cpp DEPENDS srlv_vehicle LABELS unit)
 srlv_add_test(unit_config SOURCES unit/config_test.cpp DEPENDS srlv_config LABELS unit)
+srlv_add_test(unit_model_factors SOURCES unit/model_factors_test.cpp DEPENDS srlv_config LABELS unit)
 srlv_add_test(unit_cost SOURCES unit/cost_test.cpp unit/cost_model_test.cpp unit/cost_calibration_test.cpp DEPENDS srlv_cost LABELS unit)
 srlv_add_test(unit_environment SOURCES unit/environment_test.cpp DEPENDS srlv_environment LABELS unit)
 srlv_add_test(unit_aerodynamics SOURCES unit/aerodynamics_test.cpp DEPENDS srlv_aerodynamics LABELS unit)

@@ -202,6 +202,14 @@ VehicleModelConstants read_model_constants(const Document& doc) {
     override_fraction(doc, child(at, "injector_pressure_drop_fraction"), c.has_injector_pressure_drop_fraction(),
                       c.injector_pressure_drop_fraction(), s.injector_pressure_drop_fraction);
   }
+  {
+    const auto& f = cfg.model_factors();
+    const FieldPath at = {{"model_factors"}};
+    override_positive(doc, child(at, "vacuum_thrust"), f.has_vacuum_thrust(), f.vacuum_thrust(), k.factors.engine.vacuum_thrust);
+    override_positive(doc, child(at, "isp"), f.has_isp(), f.isp(), k.factors.engine.isp);
+    override_positive(doc, child(at, "stage_length"), f.has_stage_length(), f.stage_length(), k.factors.stage_length);
+    override_positive(doc, child(at, "stage_inert_mass"), f.has_stage_inert_mass(), f.stage_inert_mass(), k.factors.stage_inert_mass);
+  }
   if (cfg.mass_model().has_correction_allocation())
     k.correction_allocation = cfg.mass_model().correction_allocation() == PROPORTIONAL ? ::srlv::CorrectionAllocation::proportional
                               : cfg.mass_model().correction_allocation() == EQUIPMENT  ? ::srlv::CorrectionAllocation::equipment

@@ -16,7 +16,7 @@ double expansion_ratio(double gamma, double exit_to_chamber_pressure) {
          std::sqrt(2.0 * gamma / (gamma - 1.0) * std::pow(r, 2.0 / gamma) * (1.0 - std::pow(r, (gamma - 1.0) / gamma)));
 }
 
-EnginePerformance ideal_rocket(const ChamberState& chamber, const NozzleDesign& nozzle, double correction) {
+EnginePerformance ideal_rocket(const ChamberState& chamber, const NozzleDesign& nozzle, double correction, const EngineFactors& factors) {
   const double g = chamber.gamma;
   const double big_gamma = vandenkerckhove(g);                                          // Eq. 3.3
   const double gas_constant = kUniversalGasConstant_J_per_kmol_K / chamber.molar_mass_kg_per_kmol;  // Eq. 3.4
@@ -35,6 +35,10 @@ EnginePerformance ideal_rocket(const ChamberState& chamber, const NozzleDesign& 
   e.thrust_coefficient =
       big_gamma * std::sqrt(2.0 * g / (g - 1.0) * (1.0 - std::pow(pressure_ratio, (g - 1.0) / g)));  // Eq. 3.8
   e.exhaust_velocity_mps = e.characteristic_velocity_mps * e.thrust_coefficient;      // Eq. 3.9
+  // The model factors (see the header): exact identities when they are 1.
+  e.correction *= factors.vacuum_thrust;
+  e.mass_flow_kgps = e.mass_flow_kgps * factors.vacuum_thrust / factors.isp;
+  e.exhaust_velocity_mps = e.exhaust_velocity_mps * factors.isp / factors.vacuum_thrust;
   e.thrust_vac_N = e.thrust_N(0.0);
   e.isp_vac_s = e.isp_s(0.0);
   return e;

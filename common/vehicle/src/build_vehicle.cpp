@@ -103,7 +103,7 @@ Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, co
                           {.chamber_pressure_Pa = design.chamber_pressure_Pa,
                            .exit_pressure_Pa = design.exit_pressure_Pa,
                            .exit_diameter_m = design.exit_diameter_m},
-                          solid ? c.propulsion.xi_solid : c.propulsion.xi_liquid);
+                          solid ? c.propulsion.xi_solid : c.propulsion.xi_liquid, c.factors.engine);
   s.thrust_vac_N = design.engines * s.engine.thrust_vac_N;
   s.mass_flow_kgps = design.engines * s.engine.mass_flow_kgps;
   s.propellant_mass_kg = loaded_propellant_kg(
@@ -112,6 +112,9 @@ Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, co
 
   if (solid) size_solid_body(s, *p, c);
   else size_liquid_body(s, *p, position, c);
+  // The length factor on the body and its nozzle, before the interstage that depends on the nozzle.
+  s.body_length_m *= c.factors.stage_length;
+  s.nozzle_length_m *= c.factors.stage_length;
 
   if (interstage == Interstage::included) {
     s.interstage_length_m = interstage_length_m(s.nozzle_length_m, design.diameter_m, solid, position.top);
@@ -131,6 +134,8 @@ Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, co
                                  Element::pad_interface},
                                 c.correction_allocation, c.liquid_equipment);
   }
+  // The inert-mass factor on every element of the stage, the correction's mass included.
+  for (std::size_t e = 0; e < kElementCount; ++e) s.masses[static_cast<Element>(e)] *= c.factors.stage_inert_mass;
   return s;
 }
 

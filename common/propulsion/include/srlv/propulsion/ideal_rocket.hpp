@@ -19,6 +19,14 @@ struct PropulsionConstants {
   double sliver_fraction = 0.03;               // SF of solid motors, thesis Eq. 3.13 (upper limit, [43])
 };
 
+// Model uncertainty factors on an engine's results (issue 12, config `model_factors`): the vacuum
+// thrust at the same specific impulse (so the mass flow, and the propellant of a burn, follow it)
+// and the specific impulse at the same thrust (so the mass flow falls as 1/factor). 1: the model.
+struct EngineFactors {
+  double vacuum_thrust = 1.0;
+  double isp = 1.0;
+};
+
 struct NozzleDesign {
   double chamber_pressure_Pa = 0;
   double exit_pressure_Pa = 0;
@@ -35,8 +43,8 @@ struct EnginePerformance {
   double mass_flow_kgps = 0;
   double characteristic_velocity_mps = 0;  // c*
   double thrust_coefficient = 0;           // C_F (momentum part, without the pressure term)
-  double exhaust_velocity_mps = 0;         // v_e
-  double correction = 1;                   // xi
+  double exhaust_velocity_mps = 0;         // v_e (times the Isp factor over the thrust factor)
+  double correction = 1;                   // xi (times the thrust factor)
   double thrust_vac_N = 0;
   double isp_vac_s = 0;
 
@@ -52,7 +60,12 @@ double vandenkerckhove(double gamma);
 double expansion_ratio(double gamma, double exit_to_chamber_pressure);
 
 // Eq. 3.3-3.10 for one engine. The nozzle must expand (0 < p_e < p_c) and have a positive exit diameter.
-EnginePerformance ideal_rocket(const ChamberState& chamber, const NozzleDesign& nozzle, double correction);
+// The factors keep F = correction (mdot v_e + A_e (p_e - p_a)) and Isp = F / (mdot g0) true at every
+// ambient pressure: the thrust factor multiplies the correction and the mass flow, the Isp factor
+// divides the mass flow and multiplies v_e (v_e is also divided by the thrust factor, so that the
+// momentum term grows by the thrust factor once). Factors of 1 change no bit of the result.
+EnginePerformance ideal_rocket(const ChamberState& chamber, const NozzleDesign& nozzle, double correction,
+                               const EngineFactors& factors = {});
 
 // Propellant loaded for a burn of burn_time_s at mass flow, with the fraction that is never burned
 // (K_u of a liquid stage, Eq. 3.19, or the sliver of a solid, Eq. 3.13).

@@ -45,8 +45,21 @@ struct VehicleDesign {
 // downrange landing, 17 % for a return to the launch site (thesis Table 6.2).
 double default_reserved_propellant_fraction(ReuseMode mode);
 
+// Model uncertainty factors (issue 12, config `model_factors`): multipliers of the model's results
+// for every stage, applied where each quantity is computed so that what depends on it follows: the
+// engine's vacuum thrust and Isp (EngineFactors: mass flow, propellant, engine and thrust-structure
+// masses), the stage body and nozzle lengths (interstage, vehicle length, avionics, aerodynamics)
+// and the stage's element masses (reuse hardware, GTOW, the masses the cost model prices). 1: the
+// model as validated; the sensitivity analysis moves them by the model's validation errors.
+struct ModelFactors {
+  EngineFactors engine;
+  double stage_length = 1.0;
+  double stage_inert_mass = 1.0;
+};
+
 // Every constant of the vehicle model; each default carries its source where it is declared.
 struct VehicleModelConstants {
+  ModelFactors factors;
   PropulsionConstants propulsion;
   LiquidStageConstants liquid;
   SolidMotorConstants solid;
