@@ -48,8 +48,10 @@ def check_flight(name, flight, altitude_m, inclination_deg, reusable):
 # Designs: fly each.
 for name in sorted(os.listdir(examples)):
     path = os.path.join(examples, name)
+    if not name.endswith('.pbtxt'):  # examples/studies/: study files, tests/integration/dds_study_test.py
+        continue
     text = open(path).read()
-    if not name.endswith('.pbtxt') or name.startswith('study_') or re.search(r'\bmin:', text):  # study files: tests/integration
+    if re.search(r'\bmin:', text):
         continue
     altitude_m, inclination_deg = target_of(text)
     with tempfile.TemporaryDirectory() as out_dir:

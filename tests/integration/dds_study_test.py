@@ -111,12 +111,27 @@ for name, line, pattern in [('unknown', 'set { path: "stage[0].engine" value: "5
     check(r.returncode == 2, f'bad {name}: exit {r.returncode}, not 2')
     check(re.search(pattern, r.stderr), f'bad {name}: message {r.stderr!r}')
 
-# The thesis's six studies (examples/study_*.pbtxt): every variant's problem is checked to its end.
-for name in sorted(os.listdir(examples)):
-    if name.startswith('study_') and name.endswith('.pbtxt'):
-        r = subprocess.run([srlv, 'study', '--config', os.path.join(examples, name), '--out', os.path.join(work, 'dry-' + name), '--dry-run'],
-                           capture_output=True, text=True, timeout=60)
-        check(r.returncode == 0 and r.stdout.count('\n') >= 3, f'{name}: --dry-run exit {r.returncode}: {r.stderr[-300:]}')
+# The thesis's six studies (examples/studies/): every variant's problem is checked to its end, and each
+# study holds the variants the issue lists (issue 11, "examples/studies/ holds the thesis's studies"):
+# file -> (variant count, the reuse mode every variant overrides to, or None for the base's RTLS).
+thesis_studies = {'1_stages.pbtxt': (4, 'EXPENDABLE'),      # 2 or 3 stages x 1 or 9 engines
+                  '2_payload.pbtxt': (4, 'EXPENDABLE'),     # 100 or 500 kg x 1 or 9 engines
+                  '3_rtls.pbtxt': (6, None),                # RP-1 or LH2 x 1, 5 or 9 engines, RTLS
+                  '4_drl.pbtxt': (6, 'DRL'),                # the same six, downrange landing
+                  '5_expendable.pbtxt': (9, 'EXPENDABLE'),  # RP-1/LH2 x 1/9 engines x liquid/solid upper, all-solid
+                  '6_site_orbit.pbtxt': (3, None)}          # Plesetsk SSO, Plesetsk east, Kourou east
+studies_dir = os.path.join(examples, 'studies')
+check(sorted(n for n in os.listdir(studies_dir) if n.endswith('.pbtxt')) == sorted(thesis_studies),
+      f'examples/studies holds {sorted(os.listdir(studies_dir))}')
+for name, (count, mode) in sorted(thesis_studies.items()):
+    r = subprocess.run([srlv, 'study', '--config', os.path.join(studies_dir, name), '--out', os.path.join(work, 'dry-' + name), '--dry-run'],
+                       capture_output=True, text=True, timeout=60)
+    lines = r.stdout.splitlines()
+    check(r.returncode == 0 and len(lines) == count, f'{name}: --dry-run exit {r.returncode}, {len(lines)} variants, not {count}: {r.stderr[-300:]}')
+    if mode:
+        check(all(f'reuse.mode={mode}' in line for line in lines), f'{name}: not every variant is {mode}: {lines}')
+    else:
+        check(not any('reuse.mode=' in line for line in lines), f'{name}: a variant changes the reuse mode: {lines}')
 
 for f in failures:
     print('FAIL', f)
