@@ -7,6 +7,11 @@
 #include <optional>
 #include <string>
 
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
 namespace srlv::cli {
 
 struct OptimizeOptions {
@@ -23,6 +28,10 @@ struct OptimizeOptions {
 
 // Runs the campaign; returns the exit status. Bad input throws ConfigError.
 int run_optimize(const OptimizeOptions& options);
+
+// The --threads option of a command that runs campaigns (srlv optimize, study, sweep --reoptimize):
+// 0 (one per core) to coordinator::kMaxCampaignThreads, a value outside refused with exit 2.
+CLI::Option* add_threads_option(CLI::App& command, unsigned& threads);
 
 // Stops campaigns after their current generation on SIGINT and SIGTERM (Ctrl-C).
 const std::atomic<bool>& interrupt_on_signals();

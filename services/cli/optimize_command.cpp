@@ -2,6 +2,8 @@
 // a campaign (services/coordinator/campaign.hpp) with its evaluators started here: N evaluator
 // processes on loopback DDS (default one per core; 0: a pool of threads in this process). This file
 // parses the arguments and prints; the campaign library does the rest.
+#include <fmt/format.h>
+
 #include <csignal>
 #include <iostream>
 
@@ -47,6 +49,14 @@ int run_optimize(const OptimizeOptions& o) {
   return kExitOk;
 }
 
+CLI::Option* add_threads_option(CLI::App& command, unsigned& threads) {
+  return command
+      .add_option("--threads", threads,
+                  fmt::format("Threads of each campaign's in-process evaluation and return search (default: one per core; at most {})",
+                              coordinator::kMaxCampaignThreads))
+      ->check(CLI::Range(0u, coordinator::kMaxCampaignThreads));
+}
+
 void add_optimize_command(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
   auto* cmd = app.add_subcommand("optimize", "Optimise a design: island-model differential evolution, then the return by harmony search");
@@ -55,8 +65,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--resume", o->resume_dir, "Continue the campaign checkpointed in DIR (same config and seed)");
   cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)");
   cmd->add_option("--domain", o->domain, "DDS domain id of the campaign (0 to 232)")->check(CLI::Range(0, 232));
-  cmd->add_option("--threads", o->threads, "Threads of the in-process evaluation and the return search (default: one per core; at most 1024)")
-      ->check(CLI::Range(0u, 1024u));
+  add_threads_option(*cmd, o->threads);
   cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
   cmd->add_option("--generations", o->generations, "Generations (overrides optimizer.generations)");
   cmd->add_flag("--quiet", o->quiet, "No progress line");

@@ -25,21 +25,13 @@
 #include "commands.hpp"
 #include "optimize.hpp"
 #include "srlv/study/study.hpp"
+#include "study.hpp"
 
 namespace srlv::cli {
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-struct StudyOptions {
-  std::string config_path, out_dir, resume_dir;
-  int evaluators = -1;
-  int domain = 0;
-  unsigned threads = 0;
-  std::optional<int> generations;
-  bool json_output = false, quiet = false, dry_run = false;
-};
 
 std::string read_file(const fs::path& path, const std::string& what) {
   std::ifstream in(path);
@@ -183,7 +175,7 @@ std::string cell(const json& v) {
   return v.dump();
 }
 
-void write_tables(const json& rows, const StudyOptions& o, const std::string& name, const fs::path& out) {
+void write_tables(const json& rows, const std::string& study_file, const std::string& name, const fs::path& out) {
   std::size_t stages = 0;
   for (const auto& r : rows) stages = std::max(stages, r["stages"].size());
   const std::vector<std::string> top{"rank", "name", "price_per_flight", "price_per_kg", "currency", "year", "gtow_kg", "inert_mass_kg", "fairing_mass_kg",
@@ -211,7 +203,7 @@ void write_tables(const json& rows, const StudyOptions& o, const std::string& na
   const json document = {{"study", name}, {"variants", rows}};
   std::ofstream(out / "study.json") << document.dump(2) << '\n';
   std::ofstream md(out / "study.md");
-  md << "# Study: " << (name.empty() ? o.config_path : name) << "\n\nMoney in thousands of each variant's currency and year (`currency`, `year` in study.csv); "
+  md << "# Study: " << (name.empty() ? study_file : name) << "\n\nMoney in thousands of each variant's currency and year (`currency`, `year` in study.csv); "
      << "ranked: orbit reached first, then by price per flight.\n\n"
      << "| rank | variant | price per flight | price per kg | GTOW [kg] | orbit | landed | landing error [m] | vs expendable counterpart |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
@@ -226,16 +218,24 @@ void write_tables(const json& rows, const StudyOptions& o, const std::string& na
   }
 }
 
-int run_study(const StudyOptions& o) {
+}  // namespace
+
+StudySource read_study_file(const std::string& path) {
+  return {.text = read_file(path, "--config"),
+          .file = path,
+          .base_dir = fs::path(path).parent_path(),
+          .resume_command = "srlv study --config " + path};
+}
+
+int run_study(const StudyOptions& o, const StudySource& source) {
   const auto& stop = interrupt_on_signals();
-  const std::string study_text = read_file(o.config_path, "--config");
-  const fs::path study_dir = fs::path(o.config_path).parent_path();
-  const auto plan = study::plan_study(study_text, o.config_path, [&](const std::string& base) { return read_file(study_dir / base, "base"); });
+  const std::string& study_text = source.text;
+  const auto plan = study::plan_study(study_text, source.file, [&](const std::string& base) { return read_file(source.base_dir / base, "base"); });
   const bool resume = !o.resume_dir.empty();
   const fs::path out(resume ? o.resume_dir : o.out_dir);
-  if (out.empty()) throw config::ConfigError(o.config_path, 0, "--out", "srlv study needs --out DIR (or --resume DIR)");
+  if (out.empty()) throw config::ConfigError(source.file, 0, "--out", "a study needs --out DIR (or --resume DIR)");
   if (resume && read_file(out / "study.pbtxt", "--resume") != study_text)
-    throw config::ConfigError(o.config_path, 0, "--resume", "the study in " + out.string() + " is another study");
+    throw config::ConfigError(source.file, 0, "--resume", "the study in " + out.string() + " is another study");
   fs::create_directories(out / "variants");
   if (!resume) std::ofstream(out / "study.pbtxt") << study_text;
   const auto generations = o.generations ? o.generations : plan.generations;
@@ -254,10 +254,10 @@ int run_study(const StudyOptions& o) {
     if (generations) config.mutable_optimizer()->set_generations(*generations);
     std::string text;
     google::protobuf::TextFormat::PrintToString(config, &text);
-    text = fmt::format("# Variant {} of the study {}: its base problem with the overrides applied.\n", v.name, o.config_path) + text;
+    text = fmt::format("# Variant {} of the study {}: its base problem with the overrides applied.\n", v.name, source.file) + text;
     const fs::path problem = dir / "problem.pbtxt";
     if (resume && fs::exists(problem) && read_file(problem, "--resume") != text)
-      throw config::ConfigError(o.config_path, v.line, "--resume", "variant " + v.name + ": its problem differs from the run being resumed (--generations?)");
+      throw config::ConfigError(source.file, v.line, "--resume", "variant " + v.name + ": its problem differs from the run being resumed (--generations?)");
     if (!resume || !fs::exists(problem)) std::ofstream(problem) << text;
     if (resume && fs::exists(dir / "summary.txt")) continue;  // done
     fs::remove(dir / "error.txt");
@@ -273,7 +273,7 @@ int run_study(const StudyOptions& o) {
     try {
       campaigns[k] = std::make_unique<coordinator::Campaign>(std::move(c));
     } catch (const config::ConfigError& e) {
-      throw config::ConfigError(o.config_path, v.line, "variant " + v.name, e.what());
+      throw config::ConfigError(source.file, v.line, "variant " + v.name, e.what());
     }
     todo.push_back(k);
     ids.push_back(campaigns[k]->campaign_id());
@@ -334,7 +334,7 @@ int run_study(const StudyOptions& o) {
   pool.reset();
   if (failure) std::rethrow_exception(failure);
   if (stop) {
-    std::cerr << "interrupted: continue with srlv study --config " << o.config_path << " --resume " << out.string() << '\n';
+    std::cerr << "interrupted: continue with " << source.resume_command << " --resume " << out.string() << '\n';
     return kExitOk;
   }
   for (const auto& [k, why] : errors) {
@@ -342,32 +342,31 @@ int run_study(const StudyOptions& o) {
     std::ofstream(out / "variants" / plan.variants[k].name / "error.txt") << why << '\n';
   }
   const auto rows = table_of(plan.variants, out);
-  write_tables(rows, o, plan.name, out);
-  if (o.json_output) {
+  write_tables(rows, source.file, plan.name, out);
+  if (o.print_tables && o.json_output) {
     std::cout << read_json(out / "study.json").dump(2) << '\n';
-  } else {
+  } else if (o.print_tables) {
     std::cout << read_file(out / "study.md", "study.md");
   }
   return errors.empty() ? kExitOk : kExitFailure;
 }
 
-}  // namespace
-
 void add_study_command(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
+  auto config_path = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("study", "Run a study's campaigns (a base problem and its variants) over one evaluator pool, and compare them");
-  cmd->add_option("--config", o->config_path, "Study file (Protobuf text format, idl/srlv/study.proto)")->required();
+  cmd->add_option("--config", *config_path, "Study file (Protobuf text format, idl/srlv/study.proto)")->required();
   cmd->add_option("--out", o->out_dir, "Directory for study.csv, study.json, study.md and every variant's results");
   cmd->add_option("--resume", o->resume_dir, "Continue the study in DIR after an interruption (same study file)");
   cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS shared by the campaigns (default: one per core; 0: threads)");
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));
-  cmd->add_option("--threads", o->threads, "Threads of each campaign's in-process evaluation and return search (default: one per core)");
+  add_threads_option(*cmd, o->threads);
   cmd->add_option("--generations", o->generations, "Generations of every campaign (overrides the study's and the configs')")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", o->json_output, "Print study.json on stdout");
   cmd->add_flag("--quiet", o->quiet, "No progress view");
   cmd->add_flag("--dry-run", o->dry_run, "Check the study and every variant's problem, write them, list the variants; run nothing");
-  cmd->callback([o] {
-    const int status = run_study(*o);
+  cmd->callback([o, config_path] {
+    const int status = run_study(*o, read_study_file(*config_path));
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });
 }

@@ -28,6 +28,10 @@ enum class EvaluatorSource {
   external,         // evaluators started elsewhere (a cluster's scheduler): waits up to 10 min for them
 };
 
+// The most threads a campaign's in-process evaluation and return search take (CampaignOptions::threads):
+// more is a typing error, refused by the commands (exit 2) before the threads are made.
+inline constexpr unsigned kMaxCampaignThreads = 1024;
+
 struct CampaignOptions {
   std::string config_path;  // the problem, Protobuf text format (a config with free parameters)
   std::string out_dir;      // the results folder
@@ -35,7 +39,7 @@ struct CampaignOptions {
   EvaluatorSource source = EvaluatorSource::local_processes;
   int processes = -1;        // local_processes: how many (-1: one per core)
   int domain = 0;            // DDS domain id
-  unsigned threads = 0;      // threads of the in-process evaluation and of the return search (0: one per core)
+  unsigned threads = 0;      // threads of the in-process evaluation and of the return search (0: one per core; at most kMaxCampaignThreads)
   std::string campaign;      // DDS campaign id (its partition); empty: host-pid-seed
   std::optional<std::uint64_t> seed;  // overrides optimizer.seed
   std::optional<int> generations;     // overrides optimizer.generations

@@ -111,6 +111,10 @@ for name, line, pattern in [('unknown', 'set { path: "stage[0].engine" value: "5
     check(r.returncode == 2, f'bad {name}: exit {r.returncode}, not 2')
     check(re.search(pattern, r.stderr), f'bad {name}: message {r.stderr!r}')
 
+# --threads is range-checked as srlv optimize's (0 to 1024, the campaign library's kMaxCampaignThreads).
+r = subprocess.run([srlv, 'study', '--config', study, '--out', os.path.join(work, 'threads'), '--threads', '100000'], capture_output=True, text=True)
+check(r.returncode == 2 and '--threads' in r.stderr, f'--threads 100000: exit {r.returncode}, {r.stderr!r}')
+
 # The thesis's six studies (examples/studies/): every variant's problem is checked to its end, and each
 # study holds the variants the issue lists (issue 11, "examples/studies/ holds the thesis's studies"):
 # file -> (variant count, the reuse mode every variant overrides to, or None for the base's RTLS).

@@ -54,6 +54,40 @@ variant { name: "drl" set { path: "cost.recovery_fraction" value: "0.3" } set { 
   EXPECT_EQ(c.cost().recovery_fraction(), 0.3);                 // the variant's own, set after the mode
 }
 
+// Every scalar kind of a config field from its text (the value read back is the one written), and
+// the range of each integer kind (INT32_MAX + 1 for an int32, -1 for a uint64).
+TEST(StudyPlan, OverridesSetEveryScalarKindAndCheckItsRange) {
+  config::Config c;
+  const auto set = [&](const std::string& path, const std::string& value) { study::apply_override(c, path, value, false, "s.pbtxt", 7); };
+  set("optimizer.islands", "-3");                    // int32
+  set("optimizer.max_evaluations", "9000000000");    // int64, above INT32_MAX
+  set("optimizer.seed", "18446744073709551");        // uint64
+  set("optimizer.F", "0.55");                        // double
+  set("optimizer.coupled_return", "true");           // bool
+  set("optimizer.algorithm", "DE");                  // string
+  set("reuse.mode", "DRL");                          // enum
+  EXPECT_EQ(c.optimizer().islands(), -3);
+  EXPECT_EQ(c.optimizer().max_evaluations(), 9000000000LL);
+  EXPECT_EQ(c.optimizer().seed(), 18446744073709551ULL);
+  EXPECT_EQ(c.optimizer().f(), 0.55);
+  EXPECT_TRUE(c.optimizer().coupled_return());
+  EXPECT_EQ(c.optimizer().algorithm(), "DE");
+  EXPECT_EQ(c.reuse().mode(), config::DRL);
+  const auto error = [&](const std::string& path, const std::string& value) {
+    try {
+      set(path, value);
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("optimizer.islands", "2147483648"), "s.pbtxt:7: optimizer.islands: out of range");
+  EXPECT_EQ(error("optimizer.seed", "-1"), "s.pbtxt:7: optimizer.seed: must not be negative");
+  EXPECT_EQ(error("optimizer.F", "0.5x"), "s.pbtxt:7: optimizer.F: wrong type: '0.5x' is not a number");
+  EXPECT_EQ(error("optimizer.coupled_return", "yes"), "s.pbtxt:7: optimizer.coupled_return: wrong type: 'yes' is not true or false");
+  EXPECT_EQ(error("reuse.mode", "REUSE_MODE_UNSET"), "s.pbtxt:7: reuse.mode: wrong value: 'REUSE_MODE_UNSET' is not one of EXPENDABLE, RTLS, DRL");
+}
+
 TEST(StudyPlan, BadOverridesNameTheFileLineAndPath) {
   const auto error = [](const std::string& text) {
     try {

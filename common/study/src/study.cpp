@@ -8,6 +8,8 @@
 #include <charconv>
 #include <cstdlib>
 #include <set>
+#include <type_traits>
+#include <utility>
 
 #include "srlv/study.pb.h"
 
@@ -56,66 +58,62 @@ std::string enum_names(const pb::EnumDescriptor* e) {
   return out;
 }
 
+// Stores `v` in the field: the singular field, or the repeated element at `index`, appended when
+// `index` is one past the end. The three Reflection mutators of the field's type name the storage.
+template <typename T>
+void store(pb::Message& m, const pb::FieldDescriptor* f, int index, T v, void (pb::Reflection::*set)(pb::Message*, const pb::FieldDescriptor*, T) const,
+           void (pb::Reflection::*set_repeated)(pb::Message*, const pb::FieldDescriptor*, int, T) const,
+           void (pb::Reflection::*add)(pb::Message*, const pb::FieldDescriptor*, T) const) {
+  const auto* r = m.GetReflection();
+  if (!f->is_repeated())
+    (r->*set)(&m, f, std::move(v));
+  else if (index == r->FieldSize(m, f))
+    (r->*add)(&m, f, std::move(v));
+  else
+    (r->*set_repeated)(&m, f, index, std::move(v));
+}
+
 // Sets a scalar (or repeated scalar at `index`, appending at the end) from its text.
 void set_scalar(pb::Message& m, const pb::FieldDescriptor* f, int index, const std::string& value, const std::string& file, int line,
                 const std::string& path) {
-  const auto* r = m.GetReflection();
-  const bool repeated = f->is_repeated();
-  const bool append = repeated && index == r->FieldSize(m, f);
-  const auto whole_number = [&]() -> long long {
+  using R = pb::Reflection;
+  // A whole number of the field's type T, its range checked.
+  const auto whole_number = [&]<typename T>(std::type_identity<T>) -> T {
     long long v = 0;
     const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
     if (ec != std::errc() || p != value.data() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not an integer");
+    if (std::is_unsigned_v<T> && v < 0) bad(file, line, path, "must not be negative");
+    if (!std::in_range<T>(v)) bad(file, line, path, "out of range");
+    return static_cast<T>(v);
+  };
+  const auto real_number = [&]() {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not a number");
     return v;
   };
   switch (f->cpp_type()) {
     case pb::FieldDescriptor::CPPTYPE_INT32:
+      return store(m, f, index, whole_number(std::type_identity<std::int32_t>{}), &R::SetInt32, &R::SetRepeatedInt32, &R::AddInt32);
     case pb::FieldDescriptor::CPPTYPE_INT64:
+      return store(m, f, index, whole_number(std::type_identity<std::int64_t>{}), &R::SetInt64, &R::SetRepeatedInt64, &R::AddInt64);
     case pb::FieldDescriptor::CPPTYPE_UINT32:
-    case pb::FieldDescriptor::CPPTYPE_UINT64: {
-      const long long v = whole_number();
-      const bool is_unsigned = f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32 || f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT64;
-      if (is_unsigned && v < 0) bad(file, line, path, "must not be negative");
-      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32 && (v < INT32_MIN || v > INT32_MAX)) bad(file, line, path, "out of range");
-      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32 && v > static_cast<long long>(UINT32_MAX)) bad(file, line, path, "out of range");
-      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32)
-        repeated ? (append ? r->AddInt32(&m, f, static_cast<std::int32_t>(v)) : r->SetRepeatedInt32(&m, f, index, static_cast<std::int32_t>(v)))
-                 : r->SetInt32(&m, f, static_cast<std::int32_t>(v));
-      else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT64)
-        repeated ? (append ? r->AddInt64(&m, f, v) : r->SetRepeatedInt64(&m, f, index, v)) : r->SetInt64(&m, f, v);
-      else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32)
-        repeated ? (append ? r->AddUInt32(&m, f, static_cast<std::uint32_t>(v)) : r->SetRepeatedUInt32(&m, f, index, static_cast<std::uint32_t>(v)))
-                 : r->SetUInt32(&m, f, static_cast<std::uint32_t>(v));
-      else
-        repeated ? (append ? r->AddUInt64(&m, f, static_cast<std::uint64_t>(v)) : r->SetRepeatedUInt64(&m, f, index, static_cast<std::uint64_t>(v)))
-                 : r->SetUInt64(&m, f, static_cast<std::uint64_t>(v));
-      return;
-    }
+      return store(m, f, index, whole_number(std::type_identity<std::uint32_t>{}), &R::SetUInt32, &R::SetRepeatedUInt32, &R::AddUInt32);
+    case pb::FieldDescriptor::CPPTYPE_UINT64:
+      return store(m, f, index, whole_number(std::type_identity<std::uint64_t>{}), &R::SetUInt64, &R::SetRepeatedUInt64, &R::AddUInt64);
     case pb::FieldDescriptor::CPPTYPE_DOUBLE:
-    case pb::FieldDescriptor::CPPTYPE_FLOAT: {
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || end != value.c_str() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not a number");
-      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE)
-        repeated ? (append ? r->AddDouble(&m, f, v) : r->SetRepeatedDouble(&m, f, index, v)) : r->SetDouble(&m, f, v);
-      else
-        repeated ? (append ? r->AddFloat(&m, f, static_cast<float>(v)) : r->SetRepeatedFloat(&m, f, index, static_cast<float>(v)))
-                 : r->SetFloat(&m, f, static_cast<float>(v));
-      return;
-    }
-    case pb::FieldDescriptor::CPPTYPE_BOOL: {
+      return store(m, f, index, real_number(), &R::SetDouble, &R::SetRepeatedDouble, &R::AddDouble);
+    case pb::FieldDescriptor::CPPTYPE_FLOAT:
+      return store(m, f, index, static_cast<float>(real_number()), &R::SetFloat, &R::SetRepeatedFloat, &R::AddFloat);
+    case pb::FieldDescriptor::CPPTYPE_BOOL:
       if (value != "true" && value != "false") bad(file, line, path, "wrong type: '" + value + "' is not true or false");
-      repeated ? (append ? r->AddBool(&m, f, value == "true") : r->SetRepeatedBool(&m, f, index, value == "true")) : r->SetBool(&m, f, value == "true");
-      return;
-    }
+      return store(m, f, index, value == "true", &R::SetBool, &R::SetRepeatedBool, &R::AddBool);
     case pb::FieldDescriptor::CPPTYPE_STRING:
-      repeated ? (append ? r->AddString(&m, f, value) : r->SetRepeatedString(&m, f, index, value)) : r->SetString(&m, f, value);
-      return;
+      return store(m, f, index, value, &R::SetString, &R::SetRepeatedString, &R::AddString);
     case pb::FieldDescriptor::CPPTYPE_ENUM: {
       const auto* v = f->enum_type()->FindValueByName(value);
       if (!v || v->name().ends_with("_UNSET")) bad(file, line, path, "wrong value: '" + value + "' is not one of " + enum_names(f->enum_type()));
-      repeated ? (append ? r->AddEnum(&m, f, v) : r->SetRepeatedEnum(&m, f, index, v)) : r->SetEnum(&m, f, v);
-      return;
+      return store(m, f, index, v, &R::SetEnum, &R::SetRepeatedEnum, &R::AddEnum);
     }
     case pb::FieldDescriptor::CPPTYPE_MESSAGE: break;
   }
