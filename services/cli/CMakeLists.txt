@@ -11,6 +11,13 @@ target_include_directories(srlv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(srlv_cli PUBLIC srlv_reports srlv_problem srlv_campaign srlv_study CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE srlv_warnings)
 
+# srlv sensitivity and srlv montecarlo (issue 12): the uncertainty of a fixed design.
+add_library(srlv_uncertainty_commands STATIC uncertainty.cpp sensitivity_command.cpp montecarlo.cpp montecarlo_command.cpp)
+target_include_directories(srlv_uncertainty_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(srlv_uncertainty_commands PUBLIC srlv_reports srlv_study srlv_uncertainty srlv_problem srlv_campaign CLI11::CLI11
+                      nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
+target_link_libraries(srlv_cli PUBLIC srlv_uncertainty_commands)
+
 add_executable(srlv main.cpp)
 target_link_libraries(srlv PRIVATE srlv_cli srlv_warnings)
 # `srlv --version`: the project version and the git commit of the configured tree.

@@ -14,6 +14,8 @@ void add_simulate_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_sensitivity_command(CLI::App& app);
+void add_montecarlo_command(CLI::App& app);
 
 // The options every config command takes.
 struct ConfigCommandOptions {

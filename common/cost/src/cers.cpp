@@ -12,6 +12,14 @@ namespace srlv {
 
 double Cer::unit_cost_keur(double unit_mass_kg) const { return unit_mass_kg > 0 ? a * std::pow(unit_mass_kg, b) : 0.0; }
 
+double Cer::error_factor(double sigmas) const { return std::exp(sigmas * se_log.value_or(0.0)); }
+
+CerTable CerTable::with_errors(const std::function<double(const Cer&)>& log_error) const {
+  CerTable out = *this;
+  for (auto& c : out.cers_) c.a *= c.error_factor(log_error(c));
+  return out;
+}
+
 CerTable CerTable::builtin() {
   const CsvTable t(data::embedded_file("cost/cers.csv"), "cost/cers.csv");
   CerTable table;

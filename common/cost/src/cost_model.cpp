@@ -13,10 +13,7 @@
 namespace srlv {
 namespace {
 
-CostRange scaled(double value, const Cer& cer) {
-  const double se = cer.se_log.value_or(0.0);
-  return {value, value * std::exp(-se), value * std::exp(se)};
-}
+CostRange scaled(double value, const Cer& cer) { return {value, value * cer.error_factor(-1), value * cer.error_factor(+1)}; }
 
 CostRange operator*(const CostRange& r, double f) { return {r.value * f, r.low * f, r.high * f}; }
 

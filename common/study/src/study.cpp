@@ -1,11 +1,13 @@
 #include "srlv/study/study.hpp"
 
+#include <fmt/format.h>
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <type_traits>
@@ -197,6 +199,70 @@ void apply_override(config::Config& config, const std::string& path, const std::
     if (!last) bad(file, line, path, "'" + s.name + "' is a value, not a message: nothing inside it");
     set_scalar(*m, f, s.index, value, file, line, path);
   }
+}
+
+std::optional<ConfigNumber> number_at(const config::Config& config, const std::string& path, const std::string& file, int line) {
+  const auto steps = steps_of(path, file, line);
+  const pb::Message* m = &config;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const auto& s = steps[k];
+    const auto* d = m->GetDescriptor();
+    const auto* f = d->FindFieldByName(s.name);
+    if (!f) bad(file, line, path, "unknown field '" + s.name + "' in " + d->name());
+    const auto* r = m->GetReflection();
+    if (f->is_repeated() != (s.index >= 0)) bad(file, line, path, "'" + s.name + (f->is_repeated() ? "' is repeated: name an element" : "' is not repeated: no index"));
+    if (f->is_repeated() && s.index >= r->FieldSize(*m, f)) return std::nullopt;
+    if (!f->is_repeated() && !r->HasField(*m, f)) return std::nullopt;
+    if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+      m = f->is_repeated() ? &r->GetRepeatedMessage(*m, f, s.index) : &r->GetMessage(*m, f);
+      if (k + 1 == steps.size()) {  // a design parameter: its fixed value
+        if (m->GetDescriptor() != config::Parameter::descriptor()) bad(file, line, path, "is a message, not a number");
+        const auto& p = static_cast<const config::Parameter&>(*m);
+        if (!p.has_value()) bad(file, line, path, "is a free parameter: it needs a fixed value");
+        return ConfigNumber{p.value(), false};
+      }
+      continue;
+    }
+    if (k + 1 != steps.size()) bad(file, line, path, "'" + s.name + "' is a value, not a message: nothing inside it");
+    const int i = s.index;
+    const bool rep = f->is_repeated();
+    switch (f->cpp_type()) {
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE: return ConfigNumber{rep ? r->GetRepeatedDouble(*m, f, i) : r->GetDouble(*m, f), false};
+      case pb::FieldDescriptor::CPPTYPE_FLOAT: return ConfigNumber{rep ? r->GetRepeatedFloat(*m, f, i) : r->GetFloat(*m, f), false};
+      case pb::FieldDescriptor::CPPTYPE_INT32: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedInt32(*m, f, i) : r->GetInt32(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_INT64: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedInt64(*m, f, i) : r->GetInt64(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_UINT32: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedUInt32(*m, f, i) : r->GetUInt32(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_UINT64: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedUInt64(*m, f, i) : r->GetUInt64(*m, f)), true};
+      default: bad(file, line, path, "is not a number");
+    }
+  }
+  return std::nullopt;
+}
+
+bool is_integer_field(const std::string& path, const std::string& file, int line) {
+  const auto steps = steps_of(path, file, line);
+  const pb::Descriptor* d = config::Config::descriptor();
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const auto* f = d->FindFieldByName(steps[k].name);
+    if (!f) bad(file, line, path, "unknown field '" + steps[k].name + "' in " + d->name());
+    if (f->cpp_type() != pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+      if (k + 1 != steps.size()) bad(file, line, path, "'" + steps[k].name + "' is a value, not a message: nothing inside it");
+      switch (f->cpp_type()) {
+        case pb::FieldDescriptor::CPPTYPE_INT32: case pb::FieldDescriptor::CPPTYPE_INT64:
+        case pb::FieldDescriptor::CPPTYPE_UINT32: case pb::FieldDescriptor::CPPTYPE_UINT64: return true;
+        case pb::FieldDescriptor::CPPTYPE_DOUBLE: case pb::FieldDescriptor::CPPTYPE_FLOAT: return false;
+        default: bad(file, line, path, "is not a number");
+      }
+    }
+    d = f->message_type();
+    if (k + 1 == steps.size() && d != config::Parameter::descriptor()) bad(file, line, path, "is a message, not a number");
+  }
+  return false;
+}
+
+void set_number(config::Config& config, const std::string& path, double value, const std::string& file, int line) {
+  const std::string text = is_integer_field(path, file, line) ? fmt::format("{}", std::llround(value)) : fmt::format("{:.17g}", value);
+  apply_override(config, path, text, false, file, line);
 }
 
 StudyPlan plan_study(std::string_view study_text, const std::string& study_file, const std::function<std::string(const std::string&)>& read_base) {

@@ -1,0 +1,1 @@
+srlv_library(srlv_uncertainty SOURCES src/uncertainty.cpp DEPENDS srlv_core)

@@ -1,0 +1,66 @@
+#pragma once
+// The Monte Carlo of `srlv montecarlo` (issue 12) as a plan: its parameters and nominal design read
+// once, then any sample drawn and evaluated on its own (thread-safe, const), and the results
+// summarised. A sample is a vector: the parameters' values, then (with CER errors) one standard
+// normal per CER of the table, so that whoever evaluates it gets the same outcome.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uncertainty.hpp"
+
+namespace srlv::cli {
+
+struct SampleOutcome {
+  bool built = false;
+  double price_per_flight = std::numeric_limits<double>::quiet_NaN();  // k of the config's currency
+  double gtow_kg = std::numeric_limits<double>::quiet_NaN();
+  bool orbit_reached = false;
+  std::optional<bool> landed;  // reusable designs
+};
+
+struct MonteCarloReport {
+  std::size_t samples = 0;
+  std::vector<double> prices, gtows;  // of the samples built, in sample order
+  uncertainty::Summary price, gtow;
+  std::vector<double> running_price, running_gtow;
+  uncertainty::Histogram price_histogram, gtow_histogram;
+  SampleOutcome mean_parameters;  // the design at the mean of the sampled values (CERs at their estimate)
+  double built_share = 0, orbit_share = 0;
+  double landed_share = std::numeric_limits<double>::quiet_NaN();  // NaN (null) for an expendable design
+};
+
+class MonteCarloPlan {
+ public:
+  // Reads the parameters and evaluates the nominal design (ConfigError for bad input; InputError
+  // when the nominal design cannot be built).
+  explicit MonteCarloPlan(const config::Document& doc);
+
+  std::vector<double> draw(std::uint64_t seed, std::uint64_t index) const;  // the sample's vector
+  std::size_t vector_size() const;
+  SampleOutcome evaluate(const std::vector<double>& sample) const;
+  MonteCarloReport summarize(const std::vector<SampleOutcome>& results, std::uint64_t seed) const;
+
+  const DesignOutcome& nominal() const { return nominal_; }
+  bool cer_errors() const { return cer_errors_; }
+  bool vehicle_sampled() const { return vehicle_sampled_; }
+  nlohmann::json parameters_json() const;
+  void write_samples_csv(const std::string& path, const std::vector<SampleOutcome>& results, std::uint64_t seed) const;
+
+ private:
+  SampleOutcome evaluate_values(const std::vector<double>& values, const CerTable& cers) const;
+  std::string file_, money_label_;  // money_label_: e.g. kUSD2018
+  config::Config base_;
+  std::vector<ParameterSource> parameters_;
+  std::vector<uncertainty::UncertainParameter> plain_;
+  bool cer_errors_ = false;
+  bool vehicle_sampled_ = false;
+  CerTable cers_;
+  PropellantCatalog propellants_;
+  DesignOutcome nominal_;
+};
+
+}  // namespace srlv::cli

@@ -1,0 +1,151 @@
+// srlv montecarlo --config DESIGN --samples N --seed S --out DIR [--json] [--threads T]: Monte Carlo
+// of a fixed design's price per flight and GTOW over the parameters of its `sensitivity` block (or
+// the default set), each drawn from its range (uniform unless the block says normal or triangular)
+// and, with `sensitivity { cer_errors: true }`, every CER's estimate times exp(SE z), z standard
+// normal (log-normal errors, each CER on its own). Sample i's draws depend only on the seed and i,
+// so the statistics are the same whatever the number of threads. When only cost parameters (and
+// CERs) are sampled the vehicle is built and flown once and each sample is re-priced; otherwise each
+// sample's vehicle is built and flown. DIR receives montecarlo.json (which --json prints),
+// samples.csv, the histograms with their fitted normal and the running means (gnuplot, PNG and SVG).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "load.hpp"
+#include "montecarlo.hpp"
+#include "srlv/config/read_cost.hpp"
+#include "srlv/optimization/thread_evaluator.hpp"
+
+namespace srlv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MonteCarloOptions {
+  std::string config_path, out_dir;
+  long samples = 1000;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;  // 0: one per core
+  bool json = false;
+};
+
+nlohmann::json summary_json(const uncertainty::Summary& s, double nominal) {
+  return {{"nominal", nominal}, {"mean", s.mean}, {"sd", s.sd}, {"p5", s.p5}, {"p50", s.p50}, {"p95", s.p95}};
+}
+
+// The histogram of one result with the normal of the same mean and sd scaled to the counts.
+std::string histogram_script(const std::string& name, const std::string& label, const uncertainty::Summary& s, const uncertainty::Histogram& h,
+                             std::size_t samples) {
+  std::string gp = "set datafile separator ','\nset grid\nset style fill solid 0.5 border -1\n";
+  for (const std::string ext : {"png", "svg"}) {
+    gp += fmt::format("set terminal {} size 900,600 font ',10'\nset termoption noenhanced\nset output '{}_histogram.{}'\n", ext == "png" ? "pngcairo" : "svg", name, ext);
+    gp += fmt::format("set title '{}: {} samples, mean {:.6g}, sd {:.4g}'\nset xlabel '{}'\nset ylabel 'samples'\n", label, samples, s.mean, s.sd, label);
+    gp += fmt::format("mu = {:.17g}\nsigma = {:.17g}\nscale = {:.17g}\n", s.mean, s.sd > 0 ? s.sd : 1.0, static_cast<double>(samples) * h.width);
+    gp += fmt::format("plot '{0}_histogram.csv' skip 1 using 1:2:({1:.17g}) with boxes lc rgb '#4477aa' title 'samples', "
+                      "scale / (sigma * sqrt(2 * pi)) * exp(-0.5 * ((x - mu) / sigma)**2) with lines lw 2 lc rgb '#cc6677' title 'fitted normal'\n",
+                      name, h.width);
+  }
+  return gp;
+}
+
+std::string convergence_script(const std::string& unit) {
+  std::string gp = "set datafile separator ','\nset grid\nset termoption noenhanced\nset xlabel 'samples'\n";
+  for (const std::string ext : {"png", "svg"}) {
+    gp += fmt::format("set terminal {} size 900,700 font ',10'\nset termoption noenhanced\nset output 'convergence.{}'\nset multiplot layout 2,1\n", ext == "png" ? "pngcairo" : "svg", ext);
+    gp += fmt::format("set title 'Running mean of the price per flight'\nset ylabel 'price per flight [{}]'\n", unit);
+    gp += "plot 'convergence.csv' skip 1 using 1:2 with lines lw 2 notitle\n";
+    gp += "set title 'Running mean of the GTOW'\nset ylabel 'GTOW [kg]'\nplot 'convergence.csv' skip 1 using 1:3 with lines lw 2 notitle\nunset multiplot\n";
+  }
+  return gp;
+}
+
+void write_histogram(const fs::path& dir, const std::string& name, const std::vector<double>& values, const uncertainty::Histogram& h) {
+  (void)values;
+  std::ofstream f(dir / (name + "_histogram.csv"));
+  f << "bin_centre,samples\n";
+  for (std::size_t k = 0; k < h.counts.size(); ++k) f << fmt::format("{:.9g},{}\n", h.min + (static_cast<double>(k) + 0.5) * h.width, h.counts[k]);
+}
+
+int run_montecarlo(const MonteCarloOptions& o) {
+  const auto doc = load_config(o.config_path);
+  if (o.samples < 1) throw CLI::ValidationError("--samples", "must be at least 1");
+  const MonteCarloPlan plan(*doc);
+  const auto cost_parameters = config::read_cost_parameters(*doc);
+  const std::string unit = fmt::format("k {} (FY{})", cost_parameters.currency, cost_parameters.year);
+
+  const auto n = static_cast<std::size_t>(o.samples);
+  std::vector<SampleOutcome> results(n);
+  {
+    optim::ThreadPool pool(o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
+    pool.parallel_for(n, [&](std::size_t i) { results[i] = plan.evaluate(plan.draw(o.seed, i)); });
+  }
+  const auto report = plan.summarize(results, o.seed);
+
+  const fs::path dir(o.out_dir);
+  fs::create_directories(dir);
+  const nlohmann::json json = {{"config", o.config_path},
+                               {"samples", report.samples},
+                               {"seed", o.seed},
+                               {"currency", cost_parameters.currency},
+                               {"year", cost_parameters.year},
+                               {"unit", unit},
+                               {"cer_errors", plan.cer_errors()},
+                               {"cost_only", !plan.vehicle_sampled()},
+                               {"parameters", plan.parameters_json()},
+                               {"price_per_flight", summary_json(report.price, plan.nominal().price_per_flight)},
+                               {"gtow_kg", summary_json(report.gtow, plan.nominal().gtow_kg)},
+                               {"mean_parameter_values", {{"price_per_flight", report.mean_parameters.price_per_flight}, {"gtow_kg", report.mean_parameters.gtow_kg}}},
+                               {"built_share", report.built_share},
+                               {"orbit_share", report.orbit_share},
+                               {"landed_share", report.landed_share}};
+  std::ofstream(dir / "montecarlo.json") << json.dump(2) << '\n';
+  plan.write_samples_csv((dir / "samples.csv").string(), results, o.seed);
+  {
+    std::ofstream c(dir / "convergence.csv");
+    c << fmt::format("samples,running_mean_price_per_flight_k{}{},running_mean_gtow_kg\n", cost_parameters.currency, cost_parameters.year);
+    for (std::size_t k = 0; k < report.running_price.size(); ++k) c << fmt::format("{},{:.6f},{:.3f}\n", k + 1, report.running_price[k], report.running_gtow[k]);
+  }
+  write_histogram(dir, "price_per_flight", report.prices, report.price_histogram);
+  write_histogram(dir, "gtow", report.gtows, report.gtow_histogram);
+  run_gnuplot(dir.string(), "price_per_flight_histogram",
+              histogram_script("price_per_flight", "price per flight [" + unit + "]", report.price, report.price_histogram, report.prices.size()));
+  run_gnuplot(dir.string(), "gtow_histogram", histogram_script("gtow", "GTOW [kg]", report.gtow, report.gtow_histogram, report.gtows.size()));
+  run_gnuplot(dir.string(), "convergence", convergence_script(unit));
+
+  if (o.json) {
+    std::cout << json.dump(2) << '\n';
+  } else {
+    std::cout << fmt::format("srlv montecarlo of {}: {} samples, seed {}{}\n", o.config_path, report.samples, o.seed, plan.cer_errors() ? ", CER errors" : "");
+    std::cout << fmt::format("  price per flight [{}]: nominal {:.1f}, mean {:.1f}, sd {:.1f}, p5 {:.1f}, p50 {:.1f}, p95 {:.1f}\n", unit,
+                             plan.nominal().price_per_flight, report.price.mean, report.price.sd, report.price.p5, report.price.p50, report.price.p95);
+    std::cout << fmt::format("  GTOW [kg]: nominal {:.0f}, mean {:.0f}, sd {:.0f}, p5 {:.0f}, p50 {:.0f}, p95 {:.0f}\n", plan.nominal().gtow_kg, report.gtow.mean,
+                             report.gtow.sd, report.gtow.p5, report.gtow.p50, report.gtow.p95);
+    std::cout << fmt::format("  reach orbit {:.1f} %, land {:.1f} % of the samples\nresults in {}\n", 100 * report.orbit_share, 100 * report.landed_share,
+                             dir.string());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_montecarlo_command(CLI::App& app) {
+  auto o = std::make_shared<MonteCarloOptions>();
+  auto* cmd = app.add_subcommand("montecarlo", "Monte Carlo of a fixed design's price per flight and GTOW over its uncertain parameters");
+  cmd->add_option("--config", o->config_path, "Config file of a fixed design (its `sensitivity` block, or the default set)")->required();
+  cmd->add_option("--samples", o->samples, "Number of samples")->required()->check(CLI::Range(1L, 10000000L));
+  cmd->add_option("--seed", o->seed, "Seed: the same seed gives the same samples")->required();
+  cmd->add_option("--out", o->out_dir, "Directory for montecarlo.json, samples.csv and the plots")->required();
+  cmd->add_option("--threads", o->threads, "Threads in this process (default: one per core)")->check(CLI::Range(1u, 1024u));
+  cmd->add_flag("--json", o->json, "Print montecarlo.json on stdout as well");
+  cmd->callback([o] {
+    const int status = run_montecarlo(*o);
+    if (status != kExitOk) throw CLI::RuntimeError(status);
+  });
+}
+
+}  // namespace srlv::cli
