@@ -139,13 +139,13 @@ void write_histories(const std::vector<PhaseHistory>& phases, const std::filesys
     if (!csv) throw std::runtime_error("cannot write " + (dir / (phase.name + ".csv")).string());
     csv << "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,mass_kg,altitude_m,speed_mps,flight_path_angle_rad,heading_rad,"
            "angle_of_attack_rad,longitude_rad,latitude_rad,semi_major_axis_m,eccentricity,inclination_rad,downrange_km,"
-           "dynamic_pressure_Pa,heat_flux_W_per_m2,thrust_acceleration_mps2,aerodynamic_acceleration_mps2\n";
+           "dynamic_pressure_Pa,heat_flux_W_per_m2,thrust_acceleration_mps2,aerodynamic_acceleration_mps2,mach,axial_acceleration_g\n";
     for (const auto& s : phase.samples)
-      csv << fmt::format("{:.6f},{:.3f},{:.3f},{:.3f},{:.6f},{:.6f},{:.6f},{:.3f},{:.3f},{:.6f},{:.8f},{:.8f},{:.8f},{:.9f},{:.9f},{:.3f},{:.8f},{:.9f},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f}\n",
+      csv << fmt::format("{:.6f},{:.3f},{:.3f},{:.3f},{:.6f},{:.6f},{:.6f},{:.3f},{:.3f},{:.6f},{:.8f},{:.8f},{:.8f},{:.9f},{:.9f},{:.3f},{:.8f},{:.9f},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{:.5f},{:.5f}\n",
                          s.t_s, s.r_m.x(), s.r_m.y(), s.r_m.z(), s.v_mps.x(), s.v_mps.y(), s.v_mps.z(), s.mass_kg, s.altitude_m,
                          s.speed_mps, s.flight_path_angle_rad, s.heading_rad, s.angle_of_attack_rad, s.longitude_rad, s.latitude_rad,
                          s.semi_major_axis_m, s.eccentricity, s.inclination_rad, s.downrange_m / 1e3, s.dynamic_pressure_Pa,
-                         s.heat_flux_W_per_m2, s.thrust_acceleration_mps2, s.aerodynamic_acceleration_mps2);
+                         s.heat_flux_W_per_m2, s.thrust_acceleration_mps2, s.aerodynamic_acceleration_mps2, s.mach, s.axial_acceleration_g);
   }
 }
 

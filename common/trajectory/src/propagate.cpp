@@ -170,6 +170,8 @@ Sample sample_of(const Phase& p, const PropagationContext& ctx, double t, const 
   s.heat_flux_W_per_m2 = c.heat_flux_W_per_m2;
   s.thrust_acceleration_mps2 = c.thrust_N / m;
   s.aerodynamic_acceleration_mps2 = c.aerodynamic_force_N.norm() / m;
+  s.mach = c.mach;
+  s.axial_acceleration_g = c.axial_acceleration_g;
   return s;
 }
 

@@ -140,6 +140,8 @@ struct Sample {
   double longitude_rad, latitude_rad;
   double semi_major_axis_m, eccentricity, inclination_rad;
   double downrange_m, dynamic_pressure_Pa, heat_flux_W_per_m2, thrust_acceleration_mps2, aerodynamic_acceleration_mps2;
+  double mach;                  // relative speed over the local speed of sound (US 1976)
+  double axial_acceleration_g;  // along the body axis, in standard g: the path constraint's quantity (Eq. 4.2)
 };
 
 struct PhaseHistory {
