@@ -6,9 +6,9 @@ target_link_libraries(srlv_reports PUBLIC srlv_config srlv_validation nlohmann_j
 
 # The command-line front end: argument parsing and printing of the subcommands.
 add_library(srlv_cli STATIC commands.cpp cost_command.cpp simulate_command.cpp optimize_command.cpp vehicle_command.cpp validate_command.cpp
-            sweep_command.cpp study_command.cpp)
+            sweep_command.cpp study_command.cpp report_command.cpp)
 target_include_directories(srlv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(srlv_cli PUBLIC srlv_reports srlv_problem srlv_campaign srlv_study CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(srlv_cli PUBLIC srlv_reports srlv_report_html srlv_problem srlv_campaign srlv_study CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE srlv_warnings)
 
 # srlv sensitivity and srlv montecarlo (issue 12): the uncertainty of a fixed design.

@@ -16,6 +16,7 @@ void add_sweep_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_sensitivity_command(CLI::App& app);
 void add_montecarlo_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 // The options every config command takes.
 struct ConfigCommandOptions {

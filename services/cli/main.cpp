@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   srlv::cli::add_study_command(app);
   srlv::cli::add_sensitivity_command(app);
   srlv::cli::add_montecarlo_command(app);
+  srlv::cli::add_report_command(app);
   srlv::cli::add_validate_command(app);
   // An unknown word in the command's place is an error even beside --help (which CLI11 would answer).
   const auto known = [&app](const std::string& word) {
