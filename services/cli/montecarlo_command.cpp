@@ -64,8 +64,7 @@ std::string convergence_script(const std::string& unit) {
   return gp;
 }
 
-void write_histogram(const fs::path& dir, const std::string& name, const std::vector<double>& values, const uncertainty::Histogram& h) {
-  (void)values;
+void write_histogram(const fs::path& dir, const std::string& name, const uncertainty::Histogram& h) {
   std::ofstream f(dir / (name + "_histogram.csv"));
   f << "bin_centre,samples\n";
   for (std::size_t k = 0; k < h.counts.size(); ++k) f << fmt::format("{:.9g},{}\n", h.min + (static_cast<double>(k) + 0.5) * h.width, h.counts[k]);
@@ -110,8 +109,8 @@ int run_montecarlo(const MonteCarloOptions& o) {
     c << fmt::format("samples,running_mean_price_per_flight_k{}{},running_mean_gtow_kg\n", cost_parameters.currency, cost_parameters.year);
     for (std::size_t k = 0; k < report.running_price.size(); ++k) c << fmt::format("{},{:.6f},{:.3f}\n", k + 1, report.running_price[k], report.running_gtow[k]);
   }
-  write_histogram(dir, "price_per_flight", report.prices, report.price_histogram);
-  write_histogram(dir, "gtow", report.gtows, report.gtow_histogram);
+  write_histogram(dir, "price_per_flight", report.price_histogram);
+  write_histogram(dir, "gtow", report.gtow_histogram);
   run_gnuplot(dir.string(), "price_per_flight_histogram",
               histogram_script("price_per_flight", "price per flight [" + unit + "]", report.price, report.price_histogram, report.prices.size()));
   run_gnuplot(dir.string(), "gtow_histogram", histogram_script("gtow", "GTOW [kg]", report.gtow, report.gtow_histogram, report.gtows.size()));
