@@ -40,6 +40,12 @@ set_tests_properties(cli_contract PROPERTIES LABELS cli)
 add_test(NAME cli_examples
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/examples_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli_examples PROPERTIES LABELS cli TIMEOUT 600)
+# srlv report in headless Chromium (issue 13): each kind of report renders with no console error, its
+# images decode, its tables hold the figures of the JSON beside them; screenshots in report_browser/.
+add_test(NAME cli_report_browser
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(cli_report_browser PROPERTIES LABELS cli TIMEOUT 240)
 
 # Benchmarks (run by hand; figures go into the closing notes, never into assertions).
 if(SRLV_BUILD_BENCHMARKS)
