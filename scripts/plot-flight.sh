@@ -26,9 +26,9 @@ plot $(plot_list '(column(19))' '(column(9)/1000)' $ascent $descent)
 set output '$dir/profile.png'
 set multiplot layout 3,1 title 'Time histories'
 set key off; set xlabel 'time [s]'
-set ylabel 'altitude [km]'; plot $(plot_list 1 '(column(9)/1000)' $ascent $descent)
-set ylabel 'speed [m/s]'; plot $(plot_list 1 10 $ascent $descent)
-set ylabel 'dynamic pressure [kPa]'; plot $(plot_list 1 '(column(20)/1000)' $ascent $descent)
+set title 'Altitude against time'; set ylabel 'altitude [km]'; plot $(plot_list 1 '(column(9)/1000)' $ascent $descent)
+set title 'Speed against time'; set ylabel 'speed [m/s]'; plot $(plot_list 1 10 $ascent $descent)
+set title 'Dynamic pressure against time'; set ylabel 'dynamic pressure [kPa]'; plot $(plot_list 1 '(column(20)/1000)' $ascent $descent)
 unset multiplot
 GP
 echo "plot-flight: $dir/trajectory.png, $dir/profile.png"

@@ -2,7 +2,7 @@
 # The main job of the README: sets everything up and runs the reference campaign of the thesis
 # (500 kg to a 650 km sun-synchronous orbit from Plesetsk, two LOX/RP-1 stages, nine first-stage
 # engines, the first stage returned to the launch site; Tables 6.3-6.4), with live progress, and
-# leaves a results folder with a report:
+# leaves a results folder with a report (report.md, and report.html: plots and tables, whose path it prints):
 #   scripts/run-reference.sh [RESULTS_DIR] [extra srlv optimize options, e.g. --generations 1000]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -89,3 +89,5 @@ PY
   echo "Every generation's populations are in generations.csv; the return's Pareto front in reuse_front.csv."
 } > "$out/report.md"
 echo "== results in $out: report.md, optimum.json, optimum.pbtxt, summary.txt, vehicle/cost/flight reports, flight/ (histories, plots), generations.csv"
+echo "== the report to read (plots and tables, one self-contained page):"
+"$srlv" report "$out"
