@@ -122,6 +122,38 @@ void reached_ground(const ReturnContext& rc, Progress& p) {
            fmt::format("the stage reached the ground at {:.1f} m/s before its landing burn", relative_speed_mps(rc, p.s)));
 }
 
+void ran_dry(const ReturnContext& rc, Progress& p) {
+  p.dry = true;
+  p.dry_altitude_m = altitude_m(rc, p.s);
+}
+
+// What a burn's stop at the ground or at the end of its propellant means, the same for every burn.
+void after_burn(const ReturnContext& rc, Progress& p, const PhaseStop& stop) {
+  if (stop.reason == StopReason::ground) reached_ground(rc, p);
+  if (stop.reason == StopReason::propellant) ran_dry(rc, p);
+}
+
+// A burn of fixed duration right after separation (RTLS: the boostback; DRL: the velocity
+// reduction): it ends at its time, at the ground or when the propellant runs out.
+void timed_burn(const ReturnContext& rc, Progress& p, Phase b, double duration_s) {
+  b.end_time_s = p.s.t_s + duration_s;
+  after_burn(rc, p, run(rc, p, b));
+}
+
+// Nothing left to burn: the stage falls to the ground.
+void fall_dry(const ReturnContext& rc, Progress& p) {
+  if (run(rc, p, coast(rc, "descent_fall_dry")).reason == StopReason::ground) reached_ground(rc, p);
+}
+
+// The landing burn as flown (the solver's miss reads its thrust at a touchdown).
+Phase landing_burn(const ReturnContext& rc) {
+  Phase l = burn(rc, "descent_landing_burn", rc.plan.landing_engines);
+  l.throttle = rc.plan.landing_throttle;
+  l.attitude = Attitude::landing;
+  l.stop_when_vertical_speed_rises_through_zero = true;
+  return l;
+}
+
 // Flies the legs before the landing burn until the stage descends through the landing-burn start
 // altitude (above sea level, as the re-entry altitudes; true: `p` is there, its leg the one in
 // progress), or the return ends first (false: p.leg is done).
@@ -136,20 +168,14 @@ bool fly_to(const ReturnContext& rc, Progress& p, double landing_start_altitude_
         b.attitude = Attitude::fixed;
         b.fixed_pitch_rad = plan.boostback_pitch_rad;
         b.heading_rad = heading_of_velocity(rc.ctx.earth, p.s) + plan.yaw_rad;
-        b.end_time_s = p.s.t_s + plan.boostback_time_s;
-        const auto stop = run(rc, p, b);
-        if (stop.reason == StopReason::ground) reached_ground(rc, p);
-        if (stop.reason == StopReason::propellant) p.dry = true, p.dry_altitude_m = altitude_m(rc, p.s);
+        timed_burn(rc, p, b, plan.boostback_time_s);
         break;
       }
       case Leg::velocity_reduction: {
         p.leg = Leg::coast;
         if (plan.mode != ReuseMode::drl || plan.velocity_reduction_time_s <= 0 || p.dry) break;
-        Phase v = burn(rc, "descent_velocity_reduction", plan.boostback_engines);
-        v.end_time_s = p.s.t_s + plan.velocity_reduction_time_s;
-        const auto stop = run(rc, p, v);
-        if (stop.reason == StopReason::ground) reached_ground(rc, p);
-        if (stop.reason == StopReason::propellant) p.dry = true, p.dry_altitude_m = altitude_m(rc, p.s);
+        // Retrograde, against the relative velocity (burn's attitude).
+        timed_burn(rc, p, burn(rc, "descent_velocity_reduction", plan.boostback_engines), plan.velocity_reduction_time_s);
         break;
       }
       case Leg::coast: {
@@ -183,8 +209,7 @@ bool fly_to(const ReturnContext& rc, Progress& p, double landing_start_altitude_
         if (stop.reason == StopReason::descending_altitude && stop.altitude_index == 1) return true;  // the landing burn takes over
         end_reentry_burn(rc, p);
         p.leg = Leg::fall;
-        if (stop.reason == StopReason::ground) reached_ground(rc, p);
-        if (stop.reason == StopReason::propellant) p.dry = true, p.dry_altitude_m = altitude_m(rc, p.s);
+        after_burn(rc, p, stop);
         if (stop.reason == StopReason::vertical_speed_zero)
           finish(p, ReturnEnd::reentry_burn_stopped,
                  fmt::format("the re-entry burn stopped the fall at {:.2f} km, above its end at {:.2f} km, "
@@ -211,16 +236,12 @@ void land(const ReturnContext& rc, Progress& p) {
   if (p.leg == Leg::reentry_burn) end_reentry_burn(rc, p);  // cut short by the landing burn
   p.out.landing_burn_start_altitude_m = altitude_m(rc, p.s) + rc.target_altitude_m;
   p.out.landing_burn_start_speed_mps = relative_speed_mps(rc, p.s);
-  if (p.dry) {  // nothing left to burn: the stage falls
-    if (run(rc, p, coast(rc, "descent_fall_dry")).reason == StopReason::ground) reached_ground(rc, p);
+  if (p.dry) {
+    fall_dry(rc, p);
     return;
   }
   p.out.landing_burn_flown = true;
-  Phase l = burn(rc, "descent_landing_burn", rc.plan.landing_engines);
-  l.throttle = rc.plan.landing_throttle;
-  l.attitude = Attitude::landing;
-  l.stop_when_vertical_speed_rises_through_zero = true;
-  const auto stop = run(rc, p, l);
+  const auto stop = run(rc, p, landing_burn(rc));
   if (p.leg == Leg::done) return;
   switch (stop.reason) {
     case StopReason::vertical_speed_zero:
@@ -230,8 +251,8 @@ void land(const ReturnContext& rc, Progress& p) {
       finish(p, ReturnEnd::touchdown, fmt::format("the stage reached the ground at {:.2f} m/s with its landing burn on", relative_speed_mps(rc, p.s)));
       break;
     case StopReason::propellant:
-      p.dry = true, p.dry_altitude_m = altitude_m(rc, p.s);
-      if (run(rc, p, coast(rc, "descent_fall_dry")).reason == StopReason::ground) reached_ground(rc, p);
+      ran_dry(rc, p);
+      fall_dry(rc, p);
       break;
     default: finish(p, ReturnEnd::not_flown, "descent_landing_burn: ended without a stop, touchdown or burn-out");
   }
@@ -298,9 +319,7 @@ double miss_of(const ReturnContext& rc, const Progress& p) {
     case ReturnEnd::reentry_burn_stopped: return altitude_m(rc, p.s);
     case ReturnEnd::ran_dry: return p.dry_altitude_m;
     default: {
-      Phase l = burn(rc, "descent_landing_burn", rc.plan.landing_engines);
-      l.throttle = rc.plan.landing_throttle;
-      const auto c = flight_conditions(l, rc.ctx, p.s.t_s, p.s.r_m, p.s.v_mps, p.s.mass_kg);
+      const auto c = flight_conditions(landing_burn(rc), rc.ctx, p.s.t_s, p.s.r_m, p.s.v_mps, p.s.mass_kg);
       const double g = gravity_mps2(rc.ctx.earth, p.s.r_m).norm();
       constexpr double kLeastDeceleration_mps2 = 0.1;  // a burn that cannot hold the stage up: the height lacked is just large
       const double deceleration = std::max(c.thrust_N / p.s.mass_kg - g, kLeastDeceleration_mps2);
