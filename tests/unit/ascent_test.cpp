@@ -116,6 +116,39 @@ TEST(OrbitCriterion, ASuborbitalArcIsNotAnOrbit) {
   EXPECT_FALSE(check_orbit(m, 650e3, escape).reached);
 }
 
+TEST(OrbitCriterion, ReachedIsMissedByNothing) {
+  // One definition for the ascent's "reached" and the constrained fitness's violation: the sum of
+  // the relative misses beyond the tolerances (hand values), zero exactly when the orbit is reached.
+  Mission m;
+  m.target_altitude_m = 650e3;
+  m.target_inclination_rad = deg_to_rad(98.0);
+  const double r_e = 6378137.0;
+  // ORBIT: circular 715 km (10 % high), at 98.5 deg (within 1 deg): each apsis 10 % - 3 % beyond.
+  const OrbitalElements high{r_e + 715e3, 0.0, deg_to_rad(98.5), 715e3, 715e3};
+  auto a = assess_orbit(m, 715e3, high);
+  EXPECT_FALSE(a.reached());
+  EXPECT_NEAR(a.miss(), 2 * (0.10 - 0.03), 1e-12);
+  EXPECT_FALSE(check_orbit(m, 715e3, high).reached);
+  // 650 km at 100 deg: only the inclination, 2 deg - 1 deg beyond, in radians.
+  const OrbitalElements tilted{r_e + 650e3, 0.0, deg_to_rad(100.0), 650e3, 650e3};
+  EXPECT_NEAR(assess_orbit(m, 650e3, tilted).miss(), deg_to_rad(1.0), 1e-12);
+  const auto check = check_orbit(m, 650e3, tilted);
+  EXPECT_FALSE(check.reached);
+  EXPECT_EQ(check.reason.find("inclination"), 0U) << check.reason;
+  // Reached: nothing missed.
+  const OrbitalElements on_target{r_e + 650e3, 0.0, deg_to_rad(98.2), 650e3, 650e3};
+  EXPECT_TRUE(assess_orbit(m, 650e3, on_target).reached());
+  EXPECT_EQ(assess_orbit(m, 650e3, on_target).miss(), 0.0);
+  EXPECT_TRUE(check_orbit(m, 650e3, on_target).reached);
+  // An escape: 2 + e; THESIS: the final altitude and the eccentricity beyond their limits.
+  const OrbitalElements escape{-1e7, 1.2, deg_to_rad(98.0), 400e3, INFINITY};
+  EXPECT_NEAR(assess_orbit(m, 650e3, escape).miss(), 3.2, 1e-12);
+  m.criterion = OrbitCriterion::thesis;
+  const OrbitalElements eccentric{r_e + 650e3, 0.15, deg_to_rad(98.0), 0, 0};
+  EXPECT_NEAR(assess_orbit(m, 715e3, eccentric).miss(), (0.10 - 0.03) + (0.15 - 0.1), 1e-12);
+  EXPECT_FALSE(check_orbit(m, 715e3, eccentric).reached);
+}
+
 TEST(OrbitFitness, ThePeriapsisPullsTowardARealOrbit) {
   // Case 3 of the fitness (Eq. 6.3-6.6): at the same semi-major axis, eccentricity and final
   // altitude, the arc with the higher periapsis scores better (lower) under ORBIT; under THESIS

@@ -60,23 +60,6 @@ double orbit_not_reached_fitness(const Mission& mission, const EarthModel& earth
   return -1e6 * (s_a + s_e + s_p) * p;  // Eq. 6.3
 }
 
-double orbit_miss(const Mission& mission, const AscentResult& ascent) {
-  const double h_target = mission.target_altitude_m;
-  const double tolerance = mission.altitude_tolerance;
-  const auto& orbit = ascent.final_orbit;
-  const auto beyond = [&](double altitude_m) { return std::max(0.0, std::abs(altitude_m - h_target) / h_target - tolerance); };
-  double miss = 0;
-  if (mission.criterion == OrbitCriterion::thesis)
-    miss = beyond(ascent.final_altitude_m) + std::max(0.0, orbit.eccentricity - mission.max_eccentricity);  // REQ-TR-001..002
-  else if (!(orbit.eccentricity < 1))
-    miss = 2 + (std::isfinite(orbit.eccentricity) ? orbit.eccentricity : 1e6);
-  else
-    miss = beyond(orbit.periapsis_altitude_m) + beyond(orbit.apoapsis_altitude_m);
-  if (mission.target_inclination_rad)
-    miss += std::max(0.0, std::abs(orbit.inclination_rad - *mission.target_inclination_rad) - mission.inclination_tolerance_rad);  // REQ-TR-003
-  return miss;
-}
-
 LauncherProblem::LauncherProblem(const config::Document& doc, LauncherProblemSettings settings) {
   const auto cost = config::read_cost_parameters(doc);
   p_ = std::make_unique<Prepared>(Prepared{doc.config(), doc.file_name(), DesignSpace(doc, settings.coupled_return ? Scope::everything : Scope::vehicle_and_ascent), settings,
@@ -145,7 +128,7 @@ Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
   if (!ascent.orbit_reached) {
     out.fitness_case = FitnessCase::orbit_not_reached;
     out.fitness = piecewise ? optim::Fitness{{orbit_not_reached_fitness(flight.mission, flight.settings.earth, ascent)}, 0}
-                            : optim::Fitness{{objective}, std::max(orbit_miss(flight.mission, ascent), 1e-9)};
+                            : optim::Fitness{{objective}, std::max(assess_orbit(flight.mission, ascent.final_altitude_m, ascent.final_orbit).miss(), 1e-9)};
     return out;
   }
   if (s.coupled_return && flight.plan.mode != ReuseMode::expendable) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <utility>
@@ -213,34 +214,66 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
   return finish(check.reached ? FlightOutcome::orbit_reached : FlightOutcome::orbit_not_reached, check.reason);
 }
 
+OrbitAssessment assess_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit) {
+  const double target_m = mission.target_altitude_m;
+  const auto altitude = [&](OrbitRequirement r, double altitude_m) {
+    return OrbitRequirementCheck{r, altitude_m, std::abs(altitude_m - target_m) / target_m - mission.altitude_tolerance};
+  };
+  OrbitAssessment a;
+  const auto add = [&](OrbitRequirementCheck c) { a.checks[a.count++] = c; };
+  if (mission.criterion == OrbitCriterion::thesis) {
+    // REQ-TR-001..002 as printed (Table 2.2): the altitude at cutoff and the eccentricity.
+    add(altitude(OrbitRequirement::final_altitude, final_altitude_m));
+    add({OrbitRequirement::eccentricity, orbit.eccentricity, orbit.eccentricity - mission.max_eccentricity});
+  } else if (!(orbit.eccentricity < 1)) {
+    add({OrbitRequirement::escape, orbit.eccentricity, 2 + (std::isfinite(orbit.eccentricity) ? orbit.eccentricity : 1e6)});
+  } else {
+    // An orbit: both apsides at the target altitude within the tolerance (so the periapsis is
+    // above the atmosphere whenever the target is).
+    add(altitude(OrbitRequirement::periapsis, orbit.periapsis_altitude_m));
+    add(altitude(OrbitRequirement::apoapsis, orbit.apoapsis_altitude_m));
+  }
+  if (mission.target_inclination_rad)  // REQ-TR-003
+    add({OrbitRequirement::inclination, orbit.inclination_rad,
+         std::abs(orbit.inclination_rad - *mission.target_inclination_rad) - mission.inclination_tolerance_rad});
+  return a;
+}
+
+bool OrbitAssessment::reached() const {
+  return std::all_of(checks.begin(), checks.begin() + count, [](const OrbitRequirementCheck& c) { return c.met(); });
+}
+
+double OrbitAssessment::miss() const {
+  double sum = 0;
+  for (std::size_t i = 0; i < count; ++i) sum += std::max(0.0, checks[i].excess);
+  return sum;
+}
+
 OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit) {
   const double target_m = mission.target_altitude_m;
   const double tolerance_m = mission.altitude_tolerance * target_m;
   const auto km = [](double m) { return m / 1e3; };
-  std::vector<std::string> misses;
-  if (mission.criterion == OrbitCriterion::thesis) {
-    // REQ-TR-001..002 as printed (Table 2.2): the altitude at cutoff and the eccentricity.
-    if (std::abs(final_altitude_m - target_m) > tolerance_m)
-      misses.push_back(fmt::format("final altitude {:.1f} km, target {:.1f} +- {:.1f} km", km(final_altitude_m), km(target_m), km(tolerance_m)));
-    if (!(orbit.eccentricity <= mission.max_eccentricity))
-      misses.push_back(fmt::format("eccentricity {:.4f} above {:.4f}", orbit.eccentricity, mission.max_eccentricity));
-  } else if (!(orbit.eccentricity < 1)) {
-    misses.push_back(fmt::format("escape trajectory (eccentricity {:.3f})", orbit.eccentricity));
-  } else {
-    // An orbit: both apsides at the target altitude within the tolerance (so the periapsis is
-    // above the atmosphere whenever the target is).
-    if (std::abs(orbit.periapsis_altitude_m - target_m) > tolerance_m)
-      misses.push_back(fmt::format("periapsis {:.1f} km, target {:.1f} +- {:.1f} km", km(orbit.periapsis_altitude_m), km(target_m), km(tolerance_m)));
-    if (std::abs(orbit.apoapsis_altitude_m - target_m) > tolerance_m)
-      misses.push_back(fmt::format("apoapsis {:.1f} km, target {:.1f} +- {:.1f} km", km(orbit.apoapsis_altitude_m), km(target_m), km(tolerance_m)));
-  }
-  if (mission.target_inclination_rad &&
-      !(std::abs(orbit.inclination_rad - *mission.target_inclination_rad) <= mission.inclination_tolerance_rad))  // REQ-TR-003
-    misses.push_back(fmt::format("inclination {:.2f} deg, target {:.2f} +- {:.2f} deg", rad_to_deg(orbit.inclination_rad),
-                                 rad_to_deg(*mission.target_inclination_rad), rad_to_deg(mission.inclination_tolerance_rad)));
-  if (misses.empty()) return {true, "the target orbit is reached"};
-  std::string reason = misses.front();
-  for (std::size_t i = 1; i < misses.size(); ++i) reason += "; " + misses[i];
+  const auto altitude_miss = [&](const char* what, double altitude_m) {
+    return fmt::format("{} {:.1f} km, target {:.1f} +- {:.1f} km", what, km(altitude_m), km(target_m), km(tolerance_m));
+  };
+  const auto words = [&](const OrbitRequirementCheck& c) -> std::string {
+    switch (c.requirement) {
+      case OrbitRequirement::final_altitude: return altitude_miss("final altitude", c.value);
+      case OrbitRequirement::eccentricity: return fmt::format("eccentricity {:.4f} above {:.4f}", c.value, mission.max_eccentricity);
+      case OrbitRequirement::escape: return fmt::format("escape trajectory (eccentricity {:.3f})", c.value);
+      case OrbitRequirement::periapsis: return altitude_miss("periapsis", c.value);
+      case OrbitRequirement::apoapsis: return altitude_miss("apoapsis", c.value);
+      case OrbitRequirement::inclination:
+        return fmt::format("inclination {:.2f} deg, target {:.2f} +- {:.2f} deg", rad_to_deg(c.value), rad_to_deg(*mission.target_inclination_rad),
+                           rad_to_deg(mission.inclination_tolerance_rad));
+    }
+    return "";
+  };
+  const auto assessment = assess_orbit(mission, final_altitude_m, orbit);
+  std::string reason;
+  for (std::size_t i = 0; i < assessment.count; ++i)
+    if (!assessment.checks[i].met()) reason += (reason.empty() ? "" : "; ") + words(assessment.checks[i]);
+  if (reason.empty()) return {true, "the target orbit is reached"};
   return {false, reason};
 }
 

@@ -75,10 +75,6 @@ LauncherProblemSettings launcher_settings_of(const config::Document& doc);
 // h_p / h_target in [-1, 1] joins s_a + s_e, so the search is pulled toward real orbits).
 double orbit_not_reached_fitness(const Mission& mission, const EarthModel& earth, const AscentResult& ascent);
 
-// The constrained formulation's violation for an orbit not reached: relative misses beyond the
-// tolerances of the mission's criterion (0 when the orbit is reached).
-double orbit_miss(const Mission& mission, const AscentResult& ascent);
-
 // The case (1-4) a fitness stands for, from its value alone (for the records).
 int launcher_case_of(const optim::Fitness& f, const LauncherProblemSettings& settings);
 

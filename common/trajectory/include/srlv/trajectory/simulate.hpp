@@ -9,6 +9,7 @@
 // safe to call from many threads at once. A flight the physics cannot complete is a result with an
 // outcome and a reason, never an exception.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -212,7 +213,32 @@ struct FlightResult {
   std::optional<DescentResult> descent;  // reusable vehicles
 };
 
-// The mission's orbit test on a final state: reached, or why not.
+// The mission's orbit criterion on a final state, requirement by requirement: the one definition of
+// "the orbit is reached" (every requirement met: check_orbit, the ascent's outcome) and of "missed by
+// how much" (the constrained fitness's violation). THESIS: the final altitude and the eccentricity
+// (REQ-TR-001..002 as printed); ORBIT: e < 1, then the periapsis and the apoapsis altitudes; either:
+// the inclination (REQ-TR-003), when the mission targets one.
+enum class OrbitRequirement { final_altitude, eccentricity, escape, periapsis, apoapsis, inclination };
+
+struct OrbitRequirementCheck {
+  OrbitRequirement requirement = OrbitRequirement::final_altitude;
+  double value = 0;  // the final state's: altitude m, eccentricity, inclination rad
+  // Beyond the tolerance (met when <= 0; NaN: not met): an altitude as a fraction of the target
+  // altitude beyond altitude_tolerance; the eccentricity beyond max_eccentricity; the inclination
+  // (rad) beyond inclination_tolerance_rad; an escape (e >= 1) 2 + e, or 2 + 1e6 when e is not finite.
+  double excess = 0;
+  bool met() const { return excess <= 0; }
+};
+
+struct OrbitAssessment {
+  std::array<OrbitRequirementCheck, 3> checks{};  // the criterion's requirements, checks[0, count)
+  std::size_t count = 0;
+  bool reached() const;
+  double miss() const;  // the excesses beyond the tolerances summed (0 when reached; NaN counts 0)
+};
+OrbitAssessment assess_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit);
+
+// The mission's orbit test on a final state: reached, or why not (the requirements missed, in words).
 struct OrbitCheck {
   bool reached = false;
   std::string reason;
