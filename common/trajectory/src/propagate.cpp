@@ -148,8 +148,8 @@ void record_violation(FlightRecord& record, const Phase& p, RootKind kind, doubl
   record.violations.push_back({constraint_name(kind), p.name, t, altitude, limit_of(kind, p.limits)});
 }
 
-Sample sample_of(const Phase& p, const PropagationContext& ctx, double t, const Vec3& r, const Vec3& v, double m) {
-  const auto c = flight_conditions(p, ctx, t, r, v, m);
+// A recorded point from the conditions of its state (conditions_at's, computed once for the step).
+Sample sample_of(const FlightConditions& c, const PropagationContext& ctx, double t, const Vec3& r, const Vec3& v, double m) {
   const auto f = local_frame(r);
   const auto geo = geographic(ctx.earth, r, t);
   const auto orbit = osculating_elements(ctx.earth, r, v);
@@ -324,7 +324,7 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
     const auto c = in.conditions_at(t, y);
     record.max_dynamic_pressure_Pa = std::max(record.max_dynamic_pressure_Pa, c.dynamic_pressure_Pa);
     record.max_axial_acceleration_g = std::max(record.max_axial_acceleration_g, c.axial_acceleration_g);
-    if (history) history->samples.push_back(sample_of(phase, ctx, t, r, v, y[6]));
+    if (history) history->samples.push_back(sample_of(c, ctx, t, r, v, y[6]));
     return c;
   };
 
