@@ -28,9 +28,8 @@ double manufacturing_factor(const CostParameters& p) {
 }
 
 double manufacturing_learning(int units, long vehicles, const CostParameters& p) {
-  const long last = units * vehicles;
-  return p.learning_mode == LearningMode::average ? mean_unit_factor(1, last, p.learning_factor)
-                                                  : mean_unit_factor(last - units + 1, last, p.learning_factor);
+  return p.learning_mode == LearningMode::average ? mean_unit_factor(1, units * vehicles, p.learning_factor)
+                                                  : last_set_learning(units, vehicles, p);
 }
 
 double last_set_learning(int units, long vehicles, const CostParameters& p) {
