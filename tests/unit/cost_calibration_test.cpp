@@ -42,9 +42,12 @@ CostParameters chapter7(CostConvention convention) {
 }
 
 // The propellant cost: Table 7.2's propellant masses are not in the issue; about 92 % of the GTOW
-// less the payload is propellant for these designs, at O/F 2.4 and the LOX/RP-1 table's prices.
-// It is under 1 % of the operations.
-double propellant_keur2015(const Design& d) { return propellant_keur(0.92 * (d.gtow_kg - d.payload_kg), 2.4, 3.7, 0.27); }
+// less the payload is propellant for these designs, at O/F 2.4 and the prices of the model's own
+// LOX/RP-1 data. It is under 1 % of the operations.
+double propellant_keur2015(const Design& d) {
+  const auto& rp1 = PropellantCatalog::builtin().get("LOX_RP1");
+  return propellant_keur(0.92 * (d.gtow_kg - d.payload_kg), 2.4, rp1.fuel_price_eur_per_kg, rp1.oxidizer_price_eur_per_kg);
+}
 
 double operations_kusd(const Design& d, CostConvention convention) {
   const auto p = chapter7(convention);
@@ -67,23 +70,22 @@ TEST(ThesisCalibration, OperationsPerFlight) {
 }
 
 // Development (Eq. 5.4, C.1-C.5) and average manufacturing (Eq. 5.5-5.7) of a stage of single-unit
-// elements and, for stage 1, its engines; money is linear in the TFU, so the k$ TFUs go in as they are.
+// elements and, for stage 1, its engines, as the model prices each element (ElementPricer, the
+// arithmetic of price_vehicle), M&PA included; money is linear in the TFU, so the k$ TFUs go in as
+// they are.
 struct DevMan {
   double development = 0, manufacturing = 0;
 };
 
 DevMan stage_cost(double tfu_single_units, double tfu_engines, int engines, const CostParameters& p) {
-  const double dev_factor = development_factor(p, ReuseMode::expendable, 2);
-  const double man_factor = manufacturing_factor(p) * (1.0 + p.management_product_assurance);
+  ElementPricer price(p, ReuseMode::expendable, 2);
   DevMan c;
-  const auto dev1 = element_development(tfu_single_units, 1, p);
-  c.development += dev_factor * (dev1.without_mpa() + dev1.mpa);
-  c.manufacturing += man_factor * dev1.fm1 * manufacturing_learning(1, p.total_launches, p);
-  if (engines > 0 && tfu_engines > 0) {
-    const auto deve = element_development(tfu_engines / engines, engines, p);
-    c.development += dev_factor * (deve.without_mpa() + deve.mpa);
-    c.manufacturing += man_factor * engines * deve.fm1 * manufacturing_learning(engines, p.total_launches, p);
-  }
+  const auto add = [&](const ElementCost& e) {
+    c.development += e.development + e.development_mpa;
+    c.manufacturing += e.manufacturing + e.manufacturing_mpa;
+  };
+  add(price(tfu_single_units, 1, false));
+  if (engines > 0 && tfu_engines > 0) add(price(tfu_engines / engines, engines, false));
   return c;
 }
 

@@ -104,54 +104,60 @@ std::vector<std::string> cost_parameter_problems(const CostParameters& p) {
   return out;
 }
 
-CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const CerTable& cers, const PropellantCatalog& propellants) {
+ElementPricer::ElementPricer(const CostParameters& p, ReuseMode mode, std::size_t stages) : p_(p), mode_(mode) {
   if (const auto problems = cost_parameter_problems(p); !problems.empty()) throw InputError(problems.front());
+  development_factor_ = development_factor(p, mode, stages);
+  manufacturing_factor_ = manufacturing_factor(p);
+}
+
+double ElementPricer::learning_of(int units, long vehicles) {
+  for (const auto& s : series_)
+    if (s.units == units && s.vehicles == vehicles) return s.learning;
+  series_.push_back({units, vehicles, manufacturing_learning(units, vehicles, p_)});
+  return series_.back().learning;
+}
+
+ElementCost ElementPricer::operator()(double tfu_unit_keur, int units, bool reusable) {
+  const auto sw = p_.switches();
+  const double mpa = p_.management_product_assurance;
+  const double reuses = p_.first_stage_reuses;
+  const auto dev = element_development(tfu_unit_keur, units, p_);
+  const long vehicles = reusable ? p_.first_stages_built(mode_) : p_.total_launches;
+  const double per_unit_set = manufacturing_factor_ * units * dev.fm1;  // before learning
+  ElementCost e;
+  e.tfu = units * tfu_unit_keur;
+  e.development = development_factor_ * dev.without_mpa();
+  e.development_mpa = development_factor_ * dev.mpa;
+  e.manufacturing = per_unit_set * learning_of(units, vehicles);
+  if (reusable) {
+    e.manufacturing /= reuses;
+    // Refurbishment per flight: a fraction of the stage's average unit cost (section 5.1.4) or, as
+    // the thesis's results, of the last unit built; in either case per flight of it.
+    const double basis = sw.refurbishment_of_last_unit ? per_unit_set * last_set_learning(units, vehicles, p_) / reuses : e.manufacturing;
+    e.refurbishment = p_.refurbishment_fraction_for(mode_) * basis * (1.0 + mpa);
+    if (sw.reused_stage_divided_twice) e.manufacturing /= reuses;  // Table 5.11's arithmetic
+  }
+  e.manufacturing_mpa = mpa * e.manufacturing;
+  return e;
+}
+
+CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const CerTable& cers, const PropellantCatalog& propellants) {
   const ReuseMode mode = v.reuse.mode;
-  const double mpa = p.management_product_assurance;
-  const double dev_factor = development_factor(p, mode, v.stages.size());
-  const double man_factor = manufacturing_factor(p);
-
-  // Most elements share a learning series (one unit a vehicle, one production run): compute each once.
-  struct Series {
-    int units;
-    long vehicles;
-    double learning;
-  };
-  std::vector<Series> series;
-  const auto learning_of = [&](int units, long vehicles) {
-    for (const auto& s : series)
-      if (s.units == units && s.vehicles == vehicles) return s.learning;
-    series.push_back({units, vehicles, manufacturing_learning(units, vehicles, p)});
-    return series.back().learning;
-  };
-
+  ElementPricer price_element(p, mode, v.stages.size());
   const auto sw = p.switches();
-  const double reuses = p.first_stage_reuses;
   CostBreakdown c;
   c.convention = p.convention;
   c.stages.resize(v.stages.size());
   for (const auto& item : cost_items(v, p)) {
     const Cer& cer = cers.get(item.cer);
-    const double tfu_unit = cer.unit_cost_keur(item.unit_mass_kg);
-    const auto dev = element_development(tfu_unit, item.units, p);
     // A reusable first stage's units are built for first_stage_reuses flights each; vehicle-level
     // items fly with it only when they are priced with it (ConventionSwitches).
     const bool reusable = item.stage == 0 && mode != ReuseMode::expendable && (!item.vehicle_level || sw.vehicle_items_with_first_stage);
-    const long vehicles = reusable ? p.first_stages_built(mode) : p.total_launches;
-    const double per_unit_set = man_factor * item.units * dev.fm1;  // before learning
-    double per_flight = per_unit_set * learning_of(item.units, vehicles);
-    if (reusable) {
-      per_flight /= reuses;
-      // Refurbishment per flight: a fraction of the stage's average unit cost (section 5.1.4) or, as
-      // the thesis's results, of the last unit built; in either case per flight of it.
-      const double basis = sw.refurbishment_of_last_unit ? per_unit_set * last_set_learning(item.units, vehicles, p) / reuses : per_flight;
-      c.refurbishment += p.refurbishment_fraction_for(mode) * basis * (1.0 + mpa);
-      if (sw.reused_stage_divided_twice) per_flight /= reuses;  // Table 5.11's arithmetic
-    }
-
-    const ItemCost ic{item, scaled(item.units * tfu_unit, cer), scaled(dev_factor * dev.without_mpa(), cer), scaled(per_flight, cer)};
-    c.development_mpa += dev_factor * dev.mpa;
-    c.manufacturing_mpa += mpa * per_flight;
+    const auto e = price_element(cer.unit_cost_keur(item.unit_mass_kg), item.units, reusable);
+    const ItemCost ic{item, scaled(e.tfu, cer), scaled(e.development, cer), scaled(e.manufacturing, cer)};
+    c.development_mpa += e.development_mpa;
+    c.manufacturing_mpa += e.manufacturing_mpa;
+    c.refurbishment += e.refurbishment;
     auto& stage = c.stages[item.stage];
     stage.tfu += ic.tfu;
     stage.development += ic.development;
@@ -166,7 +172,7 @@ CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const Cer
   // M&PA on top of the element sums, its range in proportion.
   const auto with_share = [](CostRange r, double share) { return r * (1.0 + share); };
   c.development = with_share(c.development, c.development_mpa / c.development.value);
-  c.manufacturing = with_share(c.manufacturing, mpa);
+  c.manufacturing = with_share(c.manufacturing, p.management_product_assurance);
 
   c.operations = operations_cost(v, p, propellants);
   c.recovery = p.recovery_fraction_for(mode) * c.operations.total();

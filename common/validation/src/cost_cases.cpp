@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "srlv/core/csv.hpp"
-#include "srlv/cost/development.hpp"
 #include "srlv/cost/money.hpp"
 #include "srlv/cost/operations.hpp"
 #include "srlv/data/embedded.hpp"
@@ -106,7 +105,7 @@ std::vector<ValidationTable> falcon9_tables(const PropellantCatalog& propellants
   return {breakdown, prices};
 }
 
-ValidationTable calibration_table(CostConvention convention) {
+ValidationTable calibration_table(CostConvention convention, const PropellantCatalog& propellants) {
   const CsvTable t(data::embedded_file("validation/section_7_1_calibration.csv"), "section_7_1_calibration.csv");
   ValidationTable table{std::string("Section 7.1: expendable RP-1 designs from their GTOW and stage TFUs [k USD FY2018] (") +
                             std::string(convention_name(convention)) + ")",
@@ -118,7 +117,7 @@ ValidationTable calibration_table(CostConvention convention) {
     const auto c = calibration_case({.gtow_kg = t.number(r, "gtow_kg"), .payload_kg = t.number(r, "payload_kg"),
                                      .engines_stage1 = static_cast<int>(t.number(r, "engines_stage1")),
                                      .tfu_kusd = t.number(r, "tfu1_kusd2018") + t.number(r, "tfu2_kusd2018")},
-                                    convention);
+                                    convention, propellants);
     const auto& name = t.cell(r, "design");
     table.figures[0].rows.push_back({name, std::nullopt, t.number(r, "operations_kusd2018"), c.operations_kusd});
     if (c.engines_stage1 != 1) continue;  // the stage-1 TFU is not split into its engines and the rest
@@ -139,32 +138,30 @@ VehicleModelConstants falcon9_cost_constants(VehicleModelConstants constants) {
   return constants;
 }
 
-CalibrationCost calibration_case(const CalibrationInputs& in, CostConvention convention) {
+CalibrationCost calibration_case(const CalibrationInputs& in, CostConvention convention, const PropellantCatalog& propellants) {
   CostParameters p;  // 20 launches a year, 100 launches (section 6.4)
   p.convention = convention;
   p.transcost.f1 = 1.1;  // chapter 7's expendables
   const double money = MoneyConverter(p.currency, p.year).from_keur2015(1.0);
   const double propellant_kg = 0.92 * (in.gtow_kg - in.payload_kg);
+  const auto& rp1 = propellants.get("LOX_RP1");
   const auto ops = operations_per_flight({.gtow_kg = in.gtow_kg, .payload_kg = in.payload_kg, .stages = 2, .mode = ReuseMode::expendable,
-                                          .propellant_keur = propellant_keur(propellant_kg, 2.4, 3.7, 0.27)},
+                                          .propellant_keur = propellant_keur(propellant_kg, 2.4, rp1.fuel_price_eur_per_kg, rp1.oxidizer_price_eur_per_kg)},
                                          p);
   // Every element one unit a vehicle (the one-engine designs): money is linear in the TFU.
-  const auto dev = element_development(in.tfu_kusd, 1, p);
-  const double development = development_factor(p, ReuseMode::expendable, 2) * (dev.without_mpa() + dev.mpa);
-  const double manufacturing =
-      manufacturing_factor(p) * (1.0 + p.management_product_assurance) * dev.fm1 * manufacturing_learning(1, p.total_launches, p);
+  const auto e = ElementPricer(p, ReuseMode::expendable, 2)(in.tfu_kusd, 1, false);
   return {.engines_stage1 = in.engines_stage1,
           .operations_kusd = money * ops.total(),
-          .development_amortized_kusd = development / p.total_launches,
-          .manufacturing_kusd = manufacturing};
+          .development_amortized_kusd = (e.development + e.development_mpa) / p.total_launches,
+          .manufacturing_kusd = e.manufacturing + e.manufacturing_mpa};
 }
 
 std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propellants, const VehicleModelConstants& constants) {
   std::vector<ValidationTable> out;
   for (const auto convention : {CostConvention::thesis, CostConvention::corrected})
     for (auto& t : falcon9_tables(propellants, constants, convention)) out.push_back(std::move(t));
-  out.push_back(calibration_table(CostConvention::thesis));
-  out.push_back(calibration_table(CostConvention::corrected));
+  out.push_back(calibration_table(CostConvention::thesis, propellants));
+  out.push_back(calibration_table(CostConvention::corrected, propellants));
   return out;
 }
 

@@ -65,6 +65,41 @@ struct CostBreakdown {
   double price_per_kg = 0;            // of payload
 };
 
+// One element's cost on one vehicle from its first-unit cost: the arithmetic price_vehicle applies to
+// each cost item (development Eq. 5.4 and C.1-C.5; manufacturing Eq. 5.5-5.7, learning over the units
+// built, a reusable first stage's averaged over its flights; refurbishment, section 5.1.4), k EUR of
+// 2015, before the CERs' ranges.
+struct ElementCost {
+  double tfu = 0;                // all units of the element on one vehicle, each at its first-unit cost
+  double development = 0;        // with the development factor, without M&PA
+  double development_mpa = 0;
+  double manufacturing = 0;      // per flight, without M&PA
+  double manufacturing_mpa = 0;
+  double refurbishment = 0;      // per flight, with M&PA (reusable elements)
+};
+
+class ElementPricer {
+ public:
+  // The elements of a vehicle of `stages` stages flown as `mode`; throws InputError for parameters
+  // out of range (cost_parameter_problems). Keeps a reference to `parameters`.
+  ElementPricer(const CostParameters& parameters, ReuseMode mode, std::size_t stages);
+  // `units` identical units a vehicle, each of first-unit cost tfu_unit_keur; reusable: the units
+  // are built for first_stage_reuses flights each (a reusable first stage's element).
+  ElementCost operator()(double tfu_unit_keur, int units, bool reusable);
+
+ private:
+  double learning_of(int units, long vehicles);
+  struct Series {
+    int units;
+    long vehicles;
+    double learning;
+  };
+  const CostParameters& p_;
+  ReuseMode mode_;
+  double development_factor_, manufacturing_factor_;
+  std::vector<Series> series_;  // most elements share a learning series (one unit a vehicle, one production run): each computed once
+};
+
 // What the operations cost of a flight depends on (Tables 5.5-5.6).
 struct OperationsInputs {
   double gtow_kg = 0;        // M0

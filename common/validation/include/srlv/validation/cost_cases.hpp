@@ -22,7 +22,8 @@ std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propel
 
 // One design of section 7.1 from its GTOW and TFUs (k USD FY2018): operations, amortised development
 // and average manufacturing, every element taken as one unit a vehicle (right for the one-engine
-// designs only), f1 1.1 as chapter 7.
+// designs only) and priced as price_vehicle prices it (ElementPricer), f1 1.1 as chapter 7, the
+// propellant at the catalog's LOX/RP-1 prices.
 struct CalibrationInputs {
   double gtow_kg = 0, payload_kg = 0;
   int engines_stage1 = 1;
@@ -32,6 +33,6 @@ struct CalibrationCost {
   int engines_stage1 = 1;
   double operations_kusd = 0, development_amortized_kusd = 0, manufacturing_kusd = 0;
 };
-CalibrationCost calibration_case(const CalibrationInputs& inputs, CostConvention convention);
+CalibrationCost calibration_case(const CalibrationInputs& inputs, CostConvention convention, const PropellantCatalog& propellants);
 
 }  // namespace srlv::validation
