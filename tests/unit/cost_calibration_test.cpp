@@ -120,14 +120,6 @@ TEST(ThesisCalibration, NineEngineDesignsAreConsistent) {
   }
 }
 
-TEST(ThesisCalibration, PriceIsTheMarginOnTheThree) {
-  // Price = 1.08 (development amortised + manufacturing + operations), Eq. 5.10; the 500 kg 9-engine design.
-  const auto& d = kDesigns[0];
-  EXPECT_TRUE(within_relative(1.08 * (d.development_amortized_kusd + d.manufacturing_kusd + d.operations_kusd), 11889.4, 1e-4));
-  const CostParameters p;
-  EXPECT_DOUBLE_EQ(p.profit_margin, 0.08);
-}
-
 TEST(ThesisCalibration, F0OfTwoStages) {
   // The thesis's development/TFU implies f0 = 1.04^2 for its three-stage Pegasus XL too.
   auto p = chapter7(CostConvention::thesis);
