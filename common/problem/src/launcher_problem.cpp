@@ -97,7 +97,7 @@ Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
     return infeasible(e.what());  // out of a physical range: exit above chamber pressure, nozzle wider than the stage ...
   }
   // The thesis's constraint De <= Ds holds for the bottom stage here (a fixed design only warns).
-  if (const auto warnings = vehicle_warnings(design); !warnings.empty()) return infeasible(warnings.front());
+  if (auto wide = bottom_nozzle_wider_than_stage(design)) return infeasible(std::move(*wide));
   const auto built = build_vehicle(design, p_->propellants, p_->constants);
   if (!built.feasible()) return infeasible(built.reason());
   const Vehicle& v = built.value();

@@ -75,12 +75,16 @@ double default_reserved_propellant_fraction(ReuseMode mode) {
   return 0.0;
 }
 
+std::optional<std::string> bottom_nozzle_wider_than_stage(const VehicleDesign& design) {
+  if (design.stages.empty()) return std::nullopt;
+  const auto& s = design.stages.front();
+  if (!(s.exit_diameter_m > s.diameter_m)) return std::nullopt;
+  return fmt::format("stage 1: the nozzle exit ({} m) is wider than the stage ({} m)", s.exit_diameter_m, s.diameter_m);
+}
+
 std::vector<std::string> vehicle_warnings(const VehicleDesign& design) {
   std::vector<std::string> out;
-  if (design.stages.empty()) return out;
-  const auto& s = design.stages.front();
-  if (s.exit_diameter_m > s.diameter_m)
-    out.push_back(fmt::format("stage 1: the nozzle exit ({} m) is wider than the stage ({} m)", s.exit_diameter_m, s.diameter_m));
+  if (auto wide = bottom_nozzle_wider_than_stage(design)) out.push_back(std::move(*wide));
   return out;
 }
 

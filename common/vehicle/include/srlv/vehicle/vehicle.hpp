@@ -7,6 +7,7 @@
 // stage: equipment bay structure) and pad interface -> inert-mass correction -> vehicle assembly
 // (fairing, avionics and power in the equipment bay, payload adapter) -> reuse hardware.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,9 +61,13 @@ struct StagePosition {
 Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, const PropellantCatalog& propellants,
                            const VehicleModelConstants& constants, Interstage interstage = Interstage::included);
 
-// What is legal but unusual in a design, for a fixed design's report: the bottom stage's single
-// nozzle wider than the stage (real motors have it: Orion 50S XL, 1.422 m on a 1.275 m stage). The
-// optimiser keeps the thesis's constraint and scores such a candidate infeasible.
+// The thesis's constraint De <= Ds broken by the bottom stage: its single nozzle wider than the stage
+// (legal, real motors have it: Orion 50S XL, 1.422 m on a 1.275 m stage). The optimiser keeps the
+// constraint and scores such a candidate infeasible, with these words as its reason; a fixed design
+// only warns. Empty when the constraint holds, else why not.
+std::optional<std::string> bottom_nozzle_wider_than_stage(const VehicleDesign& design);
+
+// What is legal but unusual in a design, for a fixed design's report (bottom_nozzle_wider_than_stage).
 std::vector<std::string> vehicle_warnings(const VehicleDesign& design);
 
 // The whole vehicle. A design the models cannot build (a nozzle that does not expand, a chamber
