@@ -73,7 +73,7 @@ TEST_F(CostValidation, ThesisReusableDevelopmentWithinTheF1Range) {
 TEST_F(CostValidation, ThesisStage2ManufacturingIsAKnownDeviation) {
   // Known deviation, no reference tolerance. Every element of the expendable stage 2 is one unit a
   // vehicle, so by Eq. 5.5-5.7 its average manufacturing is c_p f10 f11 L of its TFU, L the mean
-  // Wright factor over the 100 units built (p = 0.9): 0.247 (c_p 0.9695, Table 5.4; f10 0.8, f11
+  // Wright factor over the 100 units built (p = 0.9): 0.248 (c_p 0.9695, Table 5.4; f10 0.8, f11
   // 0.55, section 5.1.3). The model holds that exactly; Table 5.11's stage 2 makes 0.197 of its TFU
   // (3 369 of 17 071 k EUR), less than any one-unit element learning over 100 units can, and with its
   // TFU 19 % higher the model's stage-2 manufacturing comes out 50 % above the thesis's.
