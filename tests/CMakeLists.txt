@@ -9,7 +9,7 @@ srlv_add_test(unit_propellants SOURCES unit/propellants_test.cpp DEPENDS srlv_pr
 srlv_add_test(unit_propulsion SOURCES unit/propulsion_test.cpp DEPENDS srlv_propulsion LABELS unit)
 srlv_add_test(unit_structures SOURCES unit/structures_test.cpp DEPENDS srlv_structures LABELS unit)
 srlv_add_test(unit_vehicle SOURCES unit/vehicle_test.cpp DEPENDS srlv_vehicle LABELS unit)
-srlv_add_test(unit_config SOURCES unit/config_test.cpp DEPENDS srlv_config LABELS unit)
+srlv_add_test(unit_config SOURCES unit/config_test.cpp unit/config_ranges_test.cpp DEPENDS srlv_config LABELS unit)
 srlv_add_test(unit_model_factors SOURCES unit/model_factors_test.cpp DEPENDS srlv_config LABELS unit)
 srlv_add_test(unit_uncertainty SOURCES unit/uncertainty_test.cpp DEPENDS srlv_uncertainty LABELS unit)
 srlv_add_test(unit_cost SOURCES unit/cost_test.cpp unit/cost_model_test.cpp unit/cost_calibration_test.cpp DEPENDS srlv_cost LABELS unit)
@@ -104,3 +104,4 @@ set_tests_properties(integration_lifecycle PROPERTIES LABELS "integration;fault"
 add_test(NAME cli_config_fuzz
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_fuzz_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli_config_fuzz PROPERTIES LABELS cli TIMEOUT 300)
+add_subdirectory(fuzz)  # the libFuzzer target, with clang only (scripts/fuzz-config.sh)

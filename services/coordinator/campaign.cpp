@@ -23,8 +23,8 @@
 #include "campaign_evaluators.hpp"
 #include "evaluation.hpp"
 #include "flight_report.hpp"
-#include "load.hpp"
 #include "srlv/checkpoint.pb.h"
+#include "srlv/core/error.hpp"
 #include "srlv/optimization/archipelago.hpp"
 #include "srlv/optimization/harmony_search.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
@@ -219,6 +219,21 @@ void TerminalProgress::close() {
   open_ = false;
 }
 
+namespace {
+
+// The results folder, made (with its parents) and writable before the campaign starts: a folder that
+// cannot be, or a path that is a file, is bad input (exit 2), not a failure after the first loop.
+void prepare_results_folder(const fs::path& out) {
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) throw InputError(fmt::format("--out {}: cannot make the folder: {}", out.string(), error.message()));
+  if (!fs::is_directory(out)) throw InputError(fmt::format("--out {}: exists and is not a folder", out.string()));
+  if (::access(out.c_str(), W_OK | X_OK) != 0)
+    throw InputError(fmt::format("--out {}: the folder is not writable: {}", out.string(), std::strerror(errno)));
+}
+
+}  // namespace
+
 struct Campaign::State {
   CampaignOptions o;
   std::unique_ptr<config::Document> doc;
@@ -237,7 +252,9 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
   auto& s = *s_;
   s.o = std::move(options);
   const auto& o = s.o;
-  s.doc = cli::load_config(o.config_path);
+  s.config_text = config::read_config_file(o.config_path);  // read once: parsed and hashed (the campaign's identity)
+  s.config_hash = std::hash<std::string>{}(s.config_text);
+  s.doc = config::Document::parse(s.config_text, o.config_path);
   const auto& doc = s.doc;
   s.settings = archipelago_settings(*doc, o);
   s.launcher = std::make_unique<problem::LauncherProblem>(*doc, problem::launcher_settings_of(*doc));
@@ -248,8 +265,7 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
   s.processes = o.source == EvaluatorSource::threads ? 0 : o.source != EvaluatorSource::local_processes ? 1 : o.processes < 0 ? static_cast<int>(cores) : o.processes;
   s.out = o.out_dir;
   if (s.out.empty()) throw config::ConfigError(o.config_path, 0, "--out", o.command + " needs --out DIR (or --resume DIR)");
-  s.config_text = config::read_config_file(o.config_path);
-  s.config_hash = std::hash<std::string>{}(s.config_text);
+  prepare_results_folder(s.out);
   s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", wire::host_name(), getpid(), std::random_device{}()) : o.campaign;  // a nonce: unique
   if (o.source == EvaluatorSource::external) s.dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
   const auto& service = doc->config().service();

@@ -9,6 +9,7 @@
 
 #include "campaign.hpp"
 #include "srlv/config/document.hpp"
+#include "srlv/core/error.hpp"
 
 namespace {
 
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
     std::cout << result.summary;
     return 0;
   } catch (const srlv::config::ConfigError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const srlv::InputError& e) {  // bad input that is not a config line (--out a file)
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

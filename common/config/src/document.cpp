@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "srlv/config/ranges.hpp"
+
 namespace srlv::config {
 namespace {
 
@@ -44,57 +46,41 @@ std::string quoted_field(const std::string& message) {
   return message.substr(first + 1, last - first - 1);
 }
 
-// Range checks of the blocks that bound a campaign's work and time (optimizer, reuse_optimizer,
-// service): a value outside its range would hang, exhaust memory or crash a campaign, so it is a
-// config error at load time. NaN fails every check (comparisons with NaN are false).
-void check_range(const Document& doc, std::string_view block, std::string_view field, double value, double lo, double hi,
-                 bool lo_open = false) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) doc.fail({{block}, {field}}, fmt::format("{} is out of range: must be in {}{:g}, {:g}]", value, lo_open ? "(" : "[", lo, hi));
+// The 0-based line to report for a parse error at (line_0, column_0). protobuf reports an unknown
+// enum value once it has read the token after it, which is often on the next line: the line of the
+// value itself is the one to name.
+int error_line(std::string_view text, int line_0, int column_0, const std::string& message) {
+  static constexpr std::string_view kUnknownEnum = "Unknown enumeration value of \"";
+  if (!message.starts_with(kUnknownEnum)) return line_0;
+  const auto end = message.find('"', kUnknownEnum.size());
+  if (end == std::string::npos) return line_0;
+  const std::string value = message.substr(kUnknownEnum.size(), end - kUnknownEnum.size());
+  std::size_t offset = 0;
+  for (int line = 0; line < line_0 && offset < text.size(); ++line) {
+    offset = text.find('\n', offset);
+    offset = offset == std::string_view::npos ? text.size() : offset + 1;
+  }
+  offset = std::min(text.size(), offset + static_cast<std::size_t>(std::max(column_0, 0)));
+  const auto at = text.rfind(value, offset);
+  if (at == std::string_view::npos || value.empty()) return line_0;
+  return static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
+// The checks of the campaign blocks that involve several fields (each field's own range is in the
+// range table, ranges.cpp): a campaign's members, the harmony search's parameter pairs.
 void check_campaign_blocks(const Document& doc) {
   const auto& c = doc.config();
   if (c.has_optimizer()) {
     const auto& o = c.optimizer();
-    const auto range = [&](std::string_view f, bool has, double v, double lo, double hi, bool lo_open = false) {
-      if (has) check_range(doc, "optimizer", f, v, lo, hi, lo_open);
-    };
-    range("islands", o.has_islands(), o.islands(), 1, 256);
-    range("population", o.has_population(), o.population(), 5, 10000);
-    range("generations", o.has_generations(), o.generations(), 1, 10'000'000);
-    range("migration_interval", o.has_migration_interval(), o.migration_interval(), 1, 10'000'000);
-    range("F", o.has_f(), o.f(), 0, 2, true);
-    range("CR", o.has_cr(), o.cr(), 0, 1);
-    range("max_evaluations", o.has_max_evaluations(), static_cast<double>(o.max_evaluations()), 0, 1e12);
-    range("stagnation_generations", o.has_stagnation_generations(), o.stagnation_generations(), 0, 10'000'000);
-    range("target_fitness", o.has_target_fitness(), o.target_fitness(), -1e15, 1e15);
-    range("max_lh2_expansion_ratio", o.has_max_lh2_expansion_ratio(), o.max_lh2_expansion_ratio(), 1, 1e6);
     const double members = static_cast<double>(o.has_islands() ? o.islands() : 4) * (o.has_population() ? o.population() : 20);
     if (members > 1e6) doc.fail({{"optimizer"}, {"population"}}, fmt::format("islands x population is {:g}: at most 1000000", members));
   }
   if (c.has_reuse_optimizer()) {
     const auto& r = c.reuse_optimizer();
-    const auto range = [&](std::string_view f, bool has, double v, double lo, double hi, bool lo_open = false) {
-      if (has) check_range(doc, "reuse_optimizer", f, v, lo, hi, lo_open);
-    };
-    range("memory_size", r.has_memory_size(), r.memory_size(), 2, 100000);
-    range("improvisations", r.has_improvisations(), static_cast<double>(r.improvisations()), 1, 1e8);
-    range("batch", r.has_batch(), r.batch(), 1, 100000);
-    range("hmcr", r.has_hmcr(), r.hmcr(), 0, 1);
-    range("par_min", r.has_par_min(), r.par_min(), 0, 1);
-    range("par_max", r.has_par_max(), r.par_max(), 0, 1);
-    range("bw_min", r.has_bw_min(), r.bw_min(), 0, 1e6, true);
-    range("bw_max", r.has_bw_max(), r.bw_max(), 0, 1e6, true);
     if (r.has_par_min() && r.has_par_max() && r.par_min() > r.par_max())
       doc.fail({{"reuse_optimizer"}, {"par_min"}}, fmt::format("{} is above par_max {}", r.par_min(), r.par_max()));
     if (r.has_bw_min() && r.has_bw_max() && r.bw_min() > r.bw_max())
       doc.fail({{"reuse_optimizer"}, {"bw_min"}}, fmt::format("{} is above bw_max {}", r.bw_min(), r.bw_max()));
-  }
-  if (c.has_service()) {
-    const auto& s = c.service();
-    if (s.has_result_deadline_s()) check_range(doc, "service", "result_deadline_s", s.result_deadline_s(), 0.01, 86400);
-    if (s.has_evaluator_wait_s()) check_range(doc, "service", "evaluator_wait_s", s.evaluator_wait_s(), 0.1, 7 * 86400.0);
   }
 }
 
@@ -159,8 +145,9 @@ std::unique_ptr<Document> Document::parse(std::string_view text, std::string fil
   parser.WriteLocationsTo(&doc->locations_);
   const bool ok = parser.ParseFromString(std::string(text), &doc->config_);
   if (!ok || errors.has_error)
-    throw ConfigError(doc->file_name_, errors.line_0 + 1, quoted_field(errors.text),
+    throw ConfigError(doc->file_name_, error_line(text, errors.line_0, errors.column_0, errors.text) + 1, quoted_field(errors.text),
                       errors.text.empty() ? "cannot parse the config" : errors.text);
+  check_ranges(*doc);
   check_campaign_blocks(*doc);
   return doc;
 }

@@ -47,7 +47,7 @@ std::string to_string(const FieldPath& path);  // e.g. "stage[2].exit_pressure_b
 class Document {
  public:
   // Parses `text`; throws ConfigError at the first syntax error, unknown field or bad value, or a
-  // value of the optimizer, reuse_optimizer or service blocks out of its range (NaN and inf too).
+  // numeric field out of its range (ranges.hpp: NaN and inf too).
   static std::unique_ptr<Document> parse(std::string_view text, std::string file_name);
 
   // A document made in memory (a design filled in by the optimiser): no lines to point at.
