@@ -86,9 +86,9 @@ void DdsCampaignEvaluator::update_evaluators() {
 
 const std::string* DdsCampaignEvaluator::pick() {
   bool any_healthy = false;
-  for (const auto& [id, p] : live_) any_healthy = any_healthy || (!p.tripped && p.weight > 0);
+  for (const auto& [id, p] : live_) any_healthy = any_healthy || !p.tripped();
   std::uint64_t total = 0;
-  const auto weight = [&](const Peer& p) -> std::uint64_t { return any_healthy ? (p.tripped ? 0 : p.weight) : p.capacity; };
+  const auto weight = [&](const Peer& p) -> std::uint64_t { return any_healthy ? p.weight : p.capacity; };
   for (const auto& [id, p] : live_) total += weight(p);
   if (total == 0) return nullptr;
   std::uint64_t slot = next_++ % total;
@@ -155,7 +155,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   for (std::uint32_t i = 0; i < batch.size(); ++i) assign(i);
   // Probes: one candidate, held by a healthy evaluator as well, for each tripped evaluator due one.
   for (auto& [id, p] : live_) {
-    if (!p.tripped || (batch_ - p.tripped_batch) % kProbeEvery != 0 || batch.empty()) continue;
+    if (!p.tripped() || (batch_ - p.tripped_batch) % kProbeEvery != 0 || batch.empty()) continue;
     const auto index = static_cast<std::uint32_t>(batch_ % batch.size());
     auto& o = outstanding[index];
     if (o.primary.id.empty() || o.primary.id == id || !send_to(index, id)) continue;
@@ -165,14 +165,17 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   std::vector<optim::Fitness> out(batch.size());
   last_.assign(batch.size(), {});
   std::set<std::string> late;  // evaluators that missed this batch's deadline
+  // A result is believed only from the participant bound to the evaluator id it names (sender 0:
+  // unknown), for this campaign, its problem and this coordinator (the owner nonce).
+  const auto authentic = [&](const wire::ResultMessage& r, wire::Sender bound) {
+    return r.sender != 0 && r.sender == bound && r.campaign == campaign_ && r.problem_hash == hash && r.owner == bus_.nonce();
+  };
   while (!outstanding.empty()) {
     bus_.wait(100);
     bus_.take_results([&](wire::ResultMessage&& r) {
       // A tripped evaluator that answers (a probe, or a late answer; a duplicate counts too) gets half
       // its capacity again, then all of it after a batch in time.
-      if (auto peer = live_.find(r.evaluator); peer != live_.end() && peer->second.tripped && r.sender != 0 && peer->second.sender == r.sender &&
-                                               r.campaign == campaign_ && r.problem_hash == hash && r.owner == bus_.nonce()) {
-        peer->second.tripped = false;
+      if (auto peer = live_.find(r.evaluator); peer != live_.end() && peer->second.tripped() && authentic(r, peer->second.sender)) {
         peer->second.weight = std::max(1u, peer->second.capacity / 2);
         peer->second.recovered_batch = batch_;
         spdlog::info("campaign {}: evaluator {} answered again: it gets work again", campaign_, r.evaluator);
@@ -184,17 +187,17 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
         return;
       }
       const auto& assigned = it->second.assigned;
-      const bool from_assignee = r.sender != 0 && std::any_of(assigned.begin(), assigned.end(), [&](const Assignee& a) {
-                                   return a.id == r.evaluator && a.sender == r.sender;
-                                 });
-      if (!from_assignee || r.problem_hash != hash || r.owner != bus_.nonce()) {
+      const bool from_assignee = std::any_of(assigned.begin(), assigned.end(), [&](const Assignee& a) {
+        return a.id == r.evaluator && authentic(r, a.sender);
+      });
+      if (!from_assignee) {
         ++rejected_;  // forged (not from the participant the candidate was assigned to), of another problem or coordinator
         if (rejected_ <= 20)
           spdlog::warn("campaign {}: rejected a result for candidate {} of batch {} claiming evaluator {}: {}", campaign_, r.index, r.batch,
                        r.evaluator,
-                       !from_assignee ? "not from the participant it was assigned to"
-                       : r.problem_hash != hash ? "another problem hash"
-                                                : "an assignment of another coordinator");
+                       r.problem_hash != hash        ? "another problem hash"
+                       : r.owner != bus_.nonce()     ? "an assignment of another coordinator"
+                                                     : "not from the participant it was assigned to");
         return;
       }
       bool finite = r.objectives.size() == expected_objectives_ && std::isfinite(r.violation);  // the wrong size is malformed
@@ -223,8 +226,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     for (auto& [index, o] : outstanding) {
       if (o.primary.id.empty() || now - o.sent <= settings_.result_deadline) continue;
       auto peer = live_.find(o.primary.id);
-      if (peer == live_.end() || peer->second.sender != o.primary.sender || peer->second.tripped) continue;
-      peer->second.tripped = true;
+      if (peer == live_.end() || peer->second.sender != o.primary.sender || peer->second.tripped()) continue;
       peer->second.weight = 0;
       peer->second.tripped_batch = batch_;
       peer->second.tripped_at = now;
@@ -236,7 +238,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     for (auto& [index, o] : outstanding) {
       const auto peer = live_.find(o.primary.id);
       const bool gone = o.primary.id.empty() || peer == live_.end() || peer->second.sender != o.primary.sender;
-      const bool tripped_since = !gone && peer->second.tripped && peer->second.tripped_at >= o.sent;
+      const bool tripped_since = !gone && peer->second.tripped() && peer->second.tripped_at >= o.sent;
       const bool overdue = now - o.sent > settings_.result_deadline;  // also when every evaluator is tripped
       if ((gone || tripped_since || overdue) && !live_.empty()) {
         ++reassigned_;
@@ -250,7 +252,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
       throw std::runtime_error("every evaluator of campaign " + campaign_ + " is gone");
   }
   for (auto& [id, p] : live_)  // a batch answered in time: back to full capacity
-    if (!p.tripped && !late.count(id) && p.recovered_batch != batch_) p.weight = p.capacity;
+    if (!p.tripped() && !late.count(id) && p.recovered_batch != batch_) p.weight = p.capacity;
   return out;
 }
 

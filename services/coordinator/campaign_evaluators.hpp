@@ -78,8 +78,8 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
   struct Peer {
     wire::Sender sender = 0;        // the participant bound to this evaluator id
     std::uint32_t capacity = 1;     // clamped to kMaxEvaluatorCapacity
-    std::uint32_t weight = 1;       // candidates per turn now (0: tripped)
-    bool tripped = false;
+    std::uint32_t weight = 1;       // candidates per turn now (0: tripped; capacity and recovery are at least 1)
+    bool tripped() const { return weight == 0; }
     std::uint64_t tripped_batch = 0, recovered_batch = 0;
     std::chrono::steady_clock::time_point tripped_at{}, joined{};
   };
