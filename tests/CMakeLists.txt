@@ -79,6 +79,10 @@ set_tests_properties(integration_sweep PROPERTIES LABELS "integration;cli" TIMEO
 add_test(NAME integration_uncertainty
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/uncertainty_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(integration_uncertainty PROPERTIES LABELS "integration;cli" TIMEOUT 300)
+add_test(NAME integration_dds_montecarlo
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_montecarlo_test.py $<TARGET_FILE:srlv>
+                 ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(integration_dds_montecarlo PROPERTIES LABELS "integration;fault" TIMEOUT 300)
 add_test(NAME integration_dds_study
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_study_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)

@@ -11,11 +11,14 @@ target_include_directories(srlv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(srlv_cli PUBLIC srlv_reports srlv_report_html srlv_problem srlv_campaign srlv_study CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE srlv_warnings)
 
-# srlv sensitivity and srlv montecarlo (issue 12): the uncertainty of a fixed design.
-add_library(srlv_uncertainty_commands STATIC uncertainty.cpp sensitivity_command.cpp montecarlo.cpp montecarlo_command.cpp)
-target_include_directories(srlv_uncertainty_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(srlv_uncertainty_commands PUBLIC srlv_reports srlv_study srlv_uncertainty srlv_problem srlv_campaign CLI11::CLI11
-                      nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
+# srlv sensitivity and srlv montecarlo (issue 12): the uncertainty of a fixed design; the plan of a
+# Monte Carlo (its samples and their evaluation) is shared with srlv-evaluator, which serves its samples.
+add_library(srlv_uncertainty_plan STATIC uncertainty.cpp montecarlo.cpp)
+target_include_directories(srlv_uncertainty_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(srlv_uncertainty_plan PUBLIC srlv_reports srlv_study srlv_uncertainty srlv_problem nlohmann_json::nlohmann_json
+                      PRIVATE srlv_warnings)
+add_library(srlv_uncertainty_commands STATIC sensitivity_command.cpp montecarlo_command.cpp)
+target_link_libraries(srlv_uncertainty_commands PUBLIC srlv_uncertainty_plan srlv_campaign CLI11::CLI11 PRIVATE srlv_warnings)
 target_link_libraries(srlv_cli PUBLIC srlv_uncertainty_commands)
 
 add_executable(srlv main.cpp)

@@ -10,6 +10,30 @@
 
 namespace srlv::cli {
 
+problem::Evaluation to_evaluation(const SampleOutcome& o) {
+  problem::Evaluation e;
+  e.fitness_case = !o.built ? problem::FitnessCase::infeasible_vehicle : o.orbit_reached ? problem::FitnessCase::orbit_reached
+                                                                                          : problem::FitnessCase::orbit_not_reached;
+  e.price_per_flight = o.built ? o.price_per_flight : 0.0;
+  e.gtow_kg = o.built ? o.gtow_kg : 0.0;
+  e.fitness = {{e.price_per_flight}, !o.landed ? 0.0 : *o.landed ? 1.0 : 2.0};
+  e.landed = o.landed.value_or(false);
+  return e;
+}
+
+SampleOutcome from_evaluation(const problem::Evaluation& e) {
+  SampleOutcome o;
+  if (e.fitness_case == problem::FitnessCase::infeasible_vehicle) return o;
+  o.built = true;
+  o.price_per_flight = e.price_per_flight;
+  o.gtow_kg = e.gtow_kg;
+  o.orbit_reached = e.fitness_case == problem::FitnessCase::orbit_reached;
+  if (e.fitness.violation != 0) o.landed = e.fitness.violation == 1;
+  return o;
+}
+
+bool is_sample_problem(const config::Config& config) { return config.sensitivity().sample_vector(); }
+
 MonteCarloPlan::MonteCarloPlan(const config::Document& doc)
     : file_(doc.file_name()),
       base_(doc.config()),

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "srlv/problem/launcher_problem.hpp"
 #include "uncertainty.hpp"
 
 namespace srlv::cli {
@@ -32,6 +33,14 @@ struct MonteCarloReport {
   double built_share = 0, orbit_share = 0;
   double landed_share = std::numeric_limits<double>::quiet_NaN();  // NaN (null) for an expendable design
 };
+
+// Over the evaluator pool (srlv-evaluator serves a problem whose `sensitivity { sample_vector: true }`
+// with MonteCarloPlan::evaluate), a sample's outcome travels in the launcher result's fields: the
+// case (1 not built, 3 built without the orbit, 4 the orbit reached), price and GTOW (0 when not
+// built), and the landing in the violation (0 none: expendable or not built, 1 landed, 2 not).
+problem::Evaluation to_evaluation(const SampleOutcome& outcome);
+SampleOutcome from_evaluation(const problem::Evaluation& evaluation);
+bool is_sample_problem(const config::Config& config);
 
 class MonteCarloPlan {
  public:

@@ -1,15 +1,23 @@
-// srlv montecarlo --config DESIGN --samples N --seed S --out DIR [--json] [--threads T]: Monte Carlo
+// srlv montecarlo --config DESIGN --samples N --seed S --out DIR [--json] [--threads T]
+// [--evaluators N --domain D]: Monte Carlo
 // of a fixed design's price per flight and GTOW over the parameters of its `sensitivity` block (or
 // the default set), each drawn from its range (uniform unless the block says normal or triangular)
 // and, with `sensitivity { cer_errors: true }`, every CER's estimate times exp(SE z), z standard
 // normal (log-normal errors, each CER on its own). Sample i's draws depend only on the seed and i,
-// so the statistics are the same whatever the number of threads. When only cost parameters (and
+// so the statistics are the same whatever the number of threads or evaluator processes: with
+// --evaluators N the samples go in batches to N srlv-evaluator processes over loopback DDS (the
+// campaign machinery: the problem is the design with `sensitivity { sample_vector: true }`, each
+// candidate vector a sample, each result its case, price, GTOW and landing). When only cost parameters (and
 // CERs) are sampled the vehicle is built and flown once and each sample is re-priced; otherwise each
 // sample's vehicle is built and flown. DIR receives montecarlo.json (which --json prints),
 // samples.csv, the histograms with their fitted normal and the running means (gnuplot, PNG and SVG).
 #include <fmt/format.h>
 
+#include <google/protobuf/text_format.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <random>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,6 +27,8 @@
 #include "load.hpp"
 #include "montecarlo.hpp"
 #include "srlv/config/read_cost.hpp"
+#include "campaign.hpp"
+#include "campaign_evaluators.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
 
 namespace srlv::cli {
@@ -31,6 +41,8 @@ struct MonteCarloOptions {
   long samples = 1000;
   std::uint64_t seed = 1;
   unsigned threads = 0;  // 0: one per core
+  int evaluators = 0;    // evaluator processes over DDS; 0: threads in this process
+  int domain = 0;
   bool json = false;
 };
 
@@ -70,6 +82,32 @@ void write_histogram(const fs::path& dir, const std::string& name, const uncerta
   for (std::size_t k = 0; k < h.counts.size(); ++k) f << fmt::format("{:.9g},{}\n", h.min + (static_cast<double>(k) + 0.5) * h.width, h.counts[k]);
 }
 
+// The samples over `o.evaluators` srlv-evaluator processes (DDS, loopback unless configured), in
+// batches, each result put in its sample's place.
+void evaluate_on_pool(const MonteCarloPlan& plan, const config::Document& doc, const MonteCarloOptions& o, std::vector<SampleOutcome>& results) {
+  config::Config published = doc.config();
+  published.mutable_sensitivity()->set_sample_vector(true);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(published, &text);
+  const std::uint64_t hash = std::hash<std::string>{}(text);
+  std::random_device entropy;
+  const std::string campaign = fmt::format("montecarlo-{}-{:08x}", getpid(), entropy());
+  coordinator::use_loopback_dds_unless_configured();
+  wire::Bus bus(o.domain, campaign, wire::Role::coordinator);
+  bus.publish(wire::ProblemMessage{campaign, text, wire::model_version(), hash});
+  coordinator::EvaluatorProcesses workers(coordinator::sibling_executable("srlv-evaluator"), o.evaluators, o.domain, campaign);
+  coordinator::DdsCampaignEvaluator pool(bus, campaign, {.problem_hash = hash});
+  constexpr std::size_t kBatch = 1000;
+  for (std::size_t first = 0; first < results.size(); first += kBatch) {
+    const std::size_t count = std::min(kBatch, results.size() - first);
+    std::vector<optim::Vector> batch;
+    for (std::size_t i = first; i < first + count; ++i) batch.push_back(plan.draw(o.seed, i));
+    pool.evaluate(batch);
+    for (std::size_t k = 0; k < count; ++k) results[first + k] = from_evaluation(pool.last()[k]);
+  }
+  workers.stop();
+}
+
 int run_montecarlo(const MonteCarloOptions& o) {
   const auto doc = load_config(o.config_path);
   if (o.samples < 1) throw CLI::ValidationError("--samples", "must be at least 1");
@@ -79,9 +117,11 @@ int run_montecarlo(const MonteCarloOptions& o) {
 
   const auto n = static_cast<std::size_t>(o.samples);
   std::vector<SampleOutcome> results(n);
-  {
+  if (o.evaluators == 0) {
     optim::ThreadPool pool(o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
     pool.parallel_for(n, [&](std::size_t i) { results[i] = plan.evaluate(plan.draw(o.seed, i)); });
+  } else {
+    evaluate_on_pool(plan, *doc, o, results);
   }
   const auto report = plan.summarize(results, o.seed);
 
@@ -140,6 +180,8 @@ void add_montecarlo_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed: the same seed gives the same samples")->required();
   cmd->add_option("--out", o->out_dir, "Directory for montecarlo.json, samples.csv and the plots")->required();
   cmd->add_option("--threads", o->threads, "Threads in this process (default: one per core)")->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS (default 0: threads in this process)")->check(CLI::Range(0, 256));
+  cmd->add_option("--domain", o->domain, "DDS domain id of the evaluator pool (0 to 232)")->check(CLI::Range(0, 232));
   cmd->add_flag("--json", o->json, "Print montecarlo.json on stdout as well");
   cmd->callback([o] {
     const int status = run_montecarlo(*o);

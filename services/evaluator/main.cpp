@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bus.hpp"
+#include "montecarlo.hpp"
 #include "srlv/config/document.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
 #include "srlv/problem/launcher_problem.hpp"
@@ -53,6 +54,7 @@ struct Served {
   std::uint64_t owner_hash = 0;
   std::unique_ptr<srlv::config::Document> doc;
   std::unique_ptr<srlv::problem::LauncherProblem> launcher;
+  std::unique_ptr<srlv::cli::MonteCarloPlan> samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
   std::vector<srlv::wire::AssignmentMessage> waiting;  // assignments that overtook their problem
   long ignored = 0;      // assignments and problems not believed
 };
@@ -96,6 +98,7 @@ void prune(Served& c, const std::string& id) {
     c.owner = 0;
     c.owner_hash = 0;
     c.launcher.reset();
+    c.samples.reset();
     c.doc.reset();
   }
 }
@@ -108,6 +111,7 @@ bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMe
   c.owner = a.sender;
   c.owner_hash = a.problem_hash;
   c.launcher.reset();
+  c.samples.reset();
   if (p->second.model_version != wire::model_version()) {
     spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign, p->second.model_version,
                   wire::model_version());
@@ -115,7 +119,10 @@ bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMe
   }
   try {
     c.doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
-    c.launcher = std::make_unique<problem::LauncherProblem>(*c.doc, problem::launcher_settings_of(*c.doc));
+    if (cli::is_sample_problem(c.doc->config()))
+      c.samples = std::make_unique<cli::MonteCarloPlan>(*c.doc);
+    else
+      c.launcher = std::make_unique<problem::LauncherProblem>(*c.doc, problem::launcher_settings_of(*c.doc));
   } catch (const std::exception& e) {
     spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, c.campaign, e.what());
   }
@@ -157,15 +164,16 @@ void serve_assignments(Served& c, const std::string& id, srlv::optim::ThreadPool
     r.problem_hash = a.problem_hash;
     r.owner = a.owner;
     const auto started = Clock::now();
-    if (!c.launcher) {
+    const std::size_t size = c.samples ? c.samples->vector_size() : c.launcher ? c.launcher->space().size() : 0;
+    if (!c.launcher && !c.samples) {
       r.error = "the campaign's problem was refused (see the evaluator's log)";
     } else if (a.problem_hash != c.owner_hash) {
       r.error = fmt::format("an assignment of problem {:x}, the campaign's is {:x}", a.problem_hash, c.owner_hash);
-    } else if (a.x.size() != c.launcher->space().size()) {  // malformed (wrong length, oversized): refused, logged
-      r.error = fmt::format("a design vector of {} values for {} free parameters", a.x.size(), c.launcher->space().size());
+    } else if (a.x.size() != size) {  // malformed (wrong length, oversized): refused, logged
+      r.error = fmt::format("a design vector of {} values for {} free parameters", a.x.size(), size);
       spdlog::warn("srlv-evaluator {}: campaign {}: {}", id, c.campaign, r.error);
     } else {
-      const auto e = c.launcher->evaluate(a.x);
+      const auto e = c.samples ? cli::to_evaluation(c.samples->evaluate(a.x)) : c.launcher->evaluate(a.x);
       r.objectives = e.fitness.objectives;
       r.violation = e.fitness.violation;
       r.fitness_case = static_cast<int>(e.fitness_case);
@@ -219,10 +227,16 @@ int main(int argc, char** argv) {
   app.add_option("--campaign", o.campaigns, "Campaign id (its partition); repeat to serve several")->required();
   app.add_option("--domain", o.domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
   app.add_option("--threads", o.threads, "Evaluating threads (1 to 1024)")->check(CLI::Range(1u, 1024u));
+  std::string security;
+  app.add_option("--security", security, "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed");
   try {
     app.parse(argc, argv);
+    if (!security.empty()) srlv::wire::use_security(security);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "srlv-evaluator: " << e.what() << '\n';
+    return 2;
   }
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
