@@ -1,20 +1,32 @@
 // srlv sweep --config DESIGN --out DIR [--json]: re-pricing sweeps of a fixed reusable design against
 // its expendable twin (common/study/sweep.hpp), in this process: one CSV per sweep, the reuses x
 // total launches grid, gnuplot plots (PNG and SVG) and sweep.json, which --json also prints.
+//
+// srlv sweep --config PROBLEM --out DIR --reoptimize [--parameter P] [--values V,...]: the problem
+// re-optimised at each point of one swept cost parameter, and its expendable twin re-optimised too,
+// as a study over the evaluator pool (services/cli/study.hpp, the runner of `srlv study`): the
+// study's tables in DIR, the sweep's CSV, plot and sweep.json from the points' optima.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
 
 #include "commands.hpp"
 #include "load.hpp"
+#include "optimize.hpp"
 #include "srlv/config/read_cost.hpp"
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/error.hpp"
 #include "srlv/study/sweep.hpp"
+#include "study.hpp"
 
 namespace srlv::cli {
 namespace {
@@ -24,6 +36,11 @@ namespace fs = std::filesystem;
 struct SweepOptions {
   std::string config_path, out_dir;
   bool json = false;
+  // --reoptimize: a study of the problem at each point (its options are the study's).
+  bool reoptimize = false, resume = false;
+  std::string parameter = "cost.first_stage_reuses";
+  std::vector<double> values;  // empty: the in-process sweep's values of the parameter
+  StudyOptions study;
 };
 
 std::string file_stem(const std::string& parameter) { return parameter.substr(parameter.find('.') + 1); }
@@ -46,13 +63,13 @@ nlohmann::json sweep_json(const study::SweepReport& r) {
           {"year", r.year},
           {"unit", fmt::format("k {} (FY{})", r.currency, r.year)},
           {"sweeps", sweeps},
-          {"grid",
-           {{"x_parameter", "cost.first_stage_reuses"},
-            {"y_parameter", "cost.total_launches"},
-            {"x_values", r.grid.reuses},
-            {"y_values", r.grid.total_launches},
-            {"price_per_flight", r.grid.price_per_flight},
-            {"expendable_price_per_flight", r.grid.expendable_price_per_flight}}},
+          {"grid", r.grid.reuses.empty() ? nlohmann::json(nullptr)
+                                         : nlohmann::json{{"x_parameter", "cost.first_stage_reuses"},
+                                                          {"y_parameter", "cost.total_launches"},
+                                                          {"x_values", r.grid.reuses},
+                                                          {"y_values", r.grid.total_launches},
+                                                          {"price_per_flight", r.grid.price_per_flight},
+                                                          {"expendable_price_per_flight", r.grid.expendable_price_per_flight}}},
           {"break_even_reuses", break_even},
           {"repricings", r.repricings}};
 }
@@ -73,6 +90,7 @@ void write_csvs(const study::SweepReport& r, const fs::path& dir) {
       f << '\n';
     }
   }
+  if (r.grid.reuses.empty()) return;
   std::ofstream g(dir / "reuses_x_total_launches.csv");
   g << "total_launches";
   for (int n : r.grid.reuses) g << fmt::format(",price_per_flight_{}_reuses_{}", money, n);
@@ -105,6 +123,7 @@ std::string gnuplot_script(const study::SweepReport& r) {
       }
       gp += plot;
     }
+    if (r.grid.reuses.empty()) continue;
     gp += fmt::format("set output 'reuses_x_total_launches.{}'\nset title 'Price per flight [{}]: first-stage reuses x total launches'\n", ext, unit);
     gp += "set xlabel 'flights of each first stage'\nset ylabel 'total launches'\nset key off\nset xrange [0.5:20.5]\nset ytics (";
     for (std::size_t k = 0; k < r.grid.total_launches.size(); ++k) gp += fmt::format("{}'{}' {}", k ? ", " : "", r.grid.total_launches[k], k);
@@ -112,6 +131,30 @@ std::string gnuplot_script(const study::SweepReport& r) {
     gp += "plot 'reuses_x_total_launches.dat' using 1:2:3 with image\nunset ytics\nset ytics\nset autoscale x\nset key outside right\n";
   }
   return gp;
+}
+
+// sweep.json, the CSVs, the grid's heat-map cells, the gnuplot script and its plots, in `dir`.
+nlohmann::json write_outputs(const study::SweepReport& report, const fs::path& dir) {
+  fs::create_directories(dir);
+  const auto json = sweep_json(report);
+  std::ofstream(dir / "sweep.json") << json.dump(2) << '\n';
+  write_csvs(report, dir);
+  if (!report.grid.reuses.empty()) {
+    std::ofstream dat(dir / "reuses_x_total_launches.dat");  // the heat map's cells: reuses, row, price
+    for (std::size_t k = 0; k < report.grid.total_launches.size(); ++k)
+      for (std::size_t i = 0; i < report.grid.reuses.size(); ++i)
+        dat << fmt::format("{},{},{:.6f}\n", report.grid.reuses[i], k, report.grid.price_per_flight[k][i]);
+  }
+  std::ofstream(dir / "sweep.gp") << gnuplot_script(report);
+  const std::string command = fmt::format("cd '{}' && gnuplot sweep.gp", dir.string());
+  if (std::system(command.c_str()) != 0) std::cerr << "warning: gnuplot failed: no plots (the CSVs and sweep.gp are there)\n";
+  return json;
+}
+
+void print_break_even(const study::SweepReport& report) {
+  for (const auto& [total, n] : report.break_even_reuses)
+    std::cout << fmt::format("  break-even over {:>3} launches: {}\n", total,
+                             n ? fmt::format("{} flights of each first stage", *n) : std::string("never (reuse never pays)"));
 }
 
 int run_sweep(const SweepOptions& o) {
@@ -130,30 +173,108 @@ int run_sweep(const SweepOptions& o) {
   }
   const auto report = study::run_sweeps(*repricer, parameters);
   const fs::path dir(o.out_dir);
-  fs::create_directories(dir);
-  const auto json = sweep_json(report);
-  std::ofstream(dir / "sweep.json") << json.dump(2) << '\n';
-  write_csvs(report, dir);
-  {
-    std::ofstream dat(dir / "reuses_x_total_launches.dat");  // the heat map's cells: reuses, row, price
-    for (std::size_t k = 0; k < report.grid.total_launches.size(); ++k)
-      for (std::size_t i = 0; i < report.grid.reuses.size(); ++i)
-        dat << fmt::format("{},{},{:.6f}\n", report.grid.reuses[i], k, report.grid.price_per_flight[k][i]);
-  }
-  std::ofstream(dir / "sweep.gp") << gnuplot_script(report);
-  const std::string command = fmt::format("cd '{}' && gnuplot sweep.gp", dir.string());
-  if (std::system(command.c_str()) != 0) std::cerr << "warning: gnuplot failed: no plots (the CSVs and sweep.gp are there)\n";
+  const auto json = write_outputs(report, dir);
   if (o.json) {
     std::cout << json.dump(2) << '\n';
   } else {
     std::cout << fmt::format("srlv sweep: {} re-pricings of {} and its expendable twin, money in k {} (FY{})\n", report.repricings, o.config_path,
                              report.currency, report.year);
-    for (const auto& [total, n] : report.break_even_reuses)
-      std::cout << fmt::format("  break-even over {:>3} launches: {}\n", total,
-                               n ? fmt::format("{} flights of each first stage", *n) : std::string("never (reuse never pays)"));
+    print_break_even(report);
     std::cout << "results in " << dir.string() << '\n';
   }
   return kExitOk;
+}
+
+// A re-optimised point's variant name: the parameter's field and the value ("first_stage_reuses-5").
+std::string point_name(const std::string& parameter, double value) { return fmt::format("{}-{:g}", file_stem(parameter), value); }
+
+// The study of a re-optimised sweep: a variant per point, and the expendable twin re-optimised at each
+// point when its price depends on the parameter, else once (`expendable`).
+std::string reoptimize_study(const SweepOptions& o, const study::SweptParameter& swept, const std::vector<double>& values) {
+  std::string text = fmt::format("# Generated by srlv sweep --reoptimize: {} re-optimised at each point of {}, and its expendable twin.\n"
+                                 "name: \"{} re-optimised over {}\"\nbase: \"{}\"\n",
+                                 o.config_path, swept.path, o.config_path, swept.path, fs::absolute(o.config_path).string());
+  const auto point = [&](double v, const std::string& suffix, const std::string& more) {
+    return fmt::format("variant {{ name: \"{}{}\" set {{ path: \"{}\" value: \"{:.12g}\" }}{} }}\n", point_name(swept.path, v), suffix, swept.path, v, more);
+  };
+  const std::string expendable = " set { path: \"reuse.mode\" value: \"EXPENDABLE\" }";
+  for (double v : values) text += point(v, "", "");
+  if (swept.expendable_depends)
+    for (double v : values) text += point(v, "_expendable", expendable);
+  else
+    text += "variant { name: \"expendable\"" + expendable + " }\n";
+  return text;
+}
+
+int run_reoptimized_sweep(const SweepOptions& o) {
+  const auto* swept = study::find_swept_parameter(o.parameter);  // --parameter is checked to be one
+  if (!swept) throw InputError("--parameter " + o.parameter + " is not a swept cost parameter");
+  const auto doc = load_config(o.config_path);
+  if (doc->config().reuse().mode() == config::EXPENDABLE)
+    doc->fail({{"reuse"}, {"mode"}}, "is EXPENDABLE: a sweep compares a reusable design (RTLS or DRL) with its expendable twin");
+  const auto parameters = config::read_cost_parameters(*doc);
+  const MoneyConverter money(parameters.currency, parameters.year);
+  const auto values = o.values.empty() ? swept->values : o.values;
+
+  const fs::path dir(o.out_dir);
+  StudySource source{.text = reoptimize_study(o, *swept, values),
+                     .file = (dir / "study.pbtxt").string(),
+                     .base_dir = {},
+                     .resume_command = fmt::format("srlv sweep --config {} --out {} --reoptimize --parameter {}", o.config_path, o.out_dir, o.parameter)};
+  StudyOptions s = o.study;
+  (o.resume ? s.resume_dir : s.out_dir) = o.out_dir;
+  s.print_tables = false;
+  if (!o.resume) {
+    fs::create_directories(dir);
+    std::ofstream(dir / "study.pbtxt") << source.text;  // so that an error names a file there is
+  }
+  const int status = run_study(s, source);
+  if (interrupt_on_signals() || s.dry_run) return status;
+
+  // The sweep from the points' optima: a point's price only where its optimum reaches the orbit
+  // and, for the reusable design, lands its first stage (null otherwise: no design there).
+  const auto document = nlohmann::json::parse(std::ifstream(dir / "study.json"));
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : document["variants"]) rows[row["name"].get<std::string>()] = row;
+  const auto price = [&](const std::string& name, bool reusable) {
+    const auto& row = rows[name];
+    const bool valid = row.is_object() && row["orbit_reached"] == true && (!reusable || row["landed"] == true) && row["price_per_flight"].is_number();
+    return valid ? row["price_per_flight"].get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
+  study::SweepReport report;
+  report.currency = money.currency();
+  report.year = money.year();
+  study::SweepSeries series{fmt::format("{} launches, re-optimised", parameters.total_launches), parameters.total_launches, {}, {}, {}};
+  std::optional<int> break_even;
+  for (double v : values) {
+    const double reusable = price(point_name(swept->path, v), true);
+    const double twin = price(swept->expendable_depends ? point_name(swept->path, v) + "_expendable" : "expendable", false);
+    series.price_per_flight.push_back(reusable);
+    series.expendable_price_per_flight.push_back(twin);
+    series.reduction_pct.push_back(100.0 * (1.0 - reusable / twin));
+    if (!break_even && reusable <= twin) break_even = static_cast<int>(std::lround(v));  // false when either is NaN
+  }
+  report.sweeps.push_back({swept->path, swept->axis_label, values, {series}});
+  if (swept->path == "cost.first_stage_reuses") report.break_even_reuses[parameters.total_launches] = break_even;
+  auto json = write_outputs(report, dir);
+  json["reoptimized"] = true;
+  json["campaigns"] = rows.size();
+  std::ofstream(dir / "sweep.json") << json.dump(2) << '\n';
+  if (o.json) {
+    std::cout << json.dump(2) << '\n';
+  } else {
+    std::cout << fmt::format("srlv sweep --reoptimize: {} re-optimised over {} ({} campaigns), money in k {} (FY{})\n", o.config_path, swept->path,
+                             rows.size(), report.currency, report.year);
+    const auto money_text = [](double v) { return std::isnan(v) ? std::string("-") : fmt::format("{:.0f}", v); };
+    for (std::size_t i = 0; i < values.size(); ++i)
+      std::cout << fmt::format("  {:>8g}: {:>10} (expendable twin {:>10}{})\n", values[i], money_text(series.price_per_flight[i]),
+                               money_text(series.expendable_price_per_flight[i]),
+                               std::isnan(series.reduction_pct[i]) ? std::string() : fmt::format(", {:+.1f} %", -series.reduction_pct[i]));
+    std::cout << "  (-: that point's optimum does not reach the orbit or, reusable, does not land: see study.md)\n";
+    print_break_even(report);
+    std::cout << "results in " << dir.string() << " (the study's tables: study.md, study.csv, study.json)\n";
+  }
+  return status;
 }
 
 }  // namespace
@@ -161,11 +282,32 @@ int run_sweep(const SweepOptions& o) {
 void add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   auto* cmd = app.add_subcommand("sweep", "Re-price a fixed reusable design and its expendable twin over reuses, launch rate, learning, recovery, refurbishment");
-  cmd->add_option("--config", o->config_path, "Config file of a fixed reusable design (e.g. a campaign's optimum.pbtxt)")->required();
+  cmd->add_option("--config", o->config_path,
+                  "Config file of a fixed reusable design (e.g. a campaign's optimum.pbtxt); with --reoptimize, a problem with free parameters")
+      ->required();
   cmd->add_option("--out", o->out_dir, "Directory for sweep.json, the CSVs and the plots")->required();
   cmd->add_flag("--json", o->json, "Print sweep.json on stdout as well");
+  auto* reoptimize =
+      cmd->add_flag("--reoptimize", o->reoptimize, "Re-optimise the problem (and its expendable twin) at each point: a study over the evaluator pool");
+  // The study's options: only with --reoptimize (a fixed design is re-priced in this process).
+  std::vector<std::string> swept;
+  for (const auto& s : study::swept_parameters()) swept.push_back(s.path);
+  cmd->add_option("--parameter", o->parameter, "--reoptimize: the swept cost parameter (default cost.first_stage_reuses)")
+      ->check(CLI::IsMember(swept))
+      ->needs(reoptimize);
+  cmd->add_option("--values", o->values, "--reoptimize: its values, comma-separated (default: the in-process sweep's)")->delimiter(',')->needs(reoptimize);
+  cmd->add_flag("--resume", o->resume, "--reoptimize: continue the sweep in --out after an interruption (same arguments)")->needs(reoptimize);
+  cmd->add_option("--evaluators", o->study.evaluators, "--reoptimize: evaluator processes on loopback DDS shared by the campaigns (default: one per core; 0: threads)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(reoptimize);
+  cmd->add_option("--domain", o->study.domain, "--reoptimize: DDS domain id")->check(CLI::Range(0, 232))->needs(reoptimize);
+  add_threads_option(*cmd, o->study.threads)->needs(reoptimize);
+  cmd->add_option("--generations", o->study.generations, "--reoptimize: generations of every campaign (overrides the config's)")
+      ->check(CLI::PositiveNumber)
+      ->needs(reoptimize);
+  cmd->add_flag("--quiet", o->study.quiet, "--reoptimize: no progress view")->needs(reoptimize);
   cmd->callback([o] {
-    const int status = run_sweep(*o);
+    const int status = o->reoptimize ? run_reoptimized_sweep(*o) : run_sweep(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });
 }

@@ -2,9 +2,10 @@
 """srlv sweep on the real executable (issue 11): the sweep.json contract, the files (a CSV per sweep,
 PNG and SVG plots), --json printing sweep.json, the points agreeing with `srlv cost` at the design's
 own cost parameters, the break-even from the reuses series, and an expendable design refused with
-its file:line:field (exit 2).
+its file:line:field (exit 2); --reoptimize as a study over 2 evaluator processes, each point's
+price the one `srlv cost` gives the same vehicle there.
 Usage: sweep_test.py SRLV EXAMPLES_DIR"""
-import json, os, re, subprocess, sys, tempfile
+import json, os, random, re, subprocess, sys, tempfile
 
 srlv, examples = sys.argv[1:3]
 failures = []
@@ -57,6 +58,62 @@ with tempfile.TemporaryDirectory() as out:
     r = subprocess.run([srlv, 'sweep', '--config', path, '--out', os.path.join(out, 'sweep')], capture_output=True, text=True)
     check(r.returncode == 2, f'expendable design: exit {r.returncode}, not 2')
     check(re.search(r'expendable\.pbtxt:\d+: reuse\.mode: ', r.stderr), f'expendable design: message {r.stderr!r}')
+
+# --reoptimize: a study over 2 evaluator processes (loopback DDS, a domain of its own). The problem is
+# the reference design with one pitch point free in +-0.001 deg: the vehicle, so its price, is the
+# design's whatever the optimiser picks, so each re-optimised point's price must be what `srlv cost`
+# gives the reference design at that point, and the expendable twin's what it gives the twin.
+def cost_at(field, value):
+    text = re.sub(rf'{field}: [0-9.]+', f'{field}: {value}', open(design).read())
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, 'design.pbtxt')
+        open(path, 'w').write(text)
+        return json.loads(subprocess.run([srlv, 'cost', '--config', path, '--json'], capture_output=True, text=True).stdout)['cost']
+
+with tempfile.TemporaryDirectory() as out:
+    problem = os.path.join(out, 'problem.pbtxt')
+    text = open(design).read().replace('pitch_deg { value: 0.057 }', 'pitch_deg { min: 0.056 max: 0.058 }')
+    check('min: 0.056' in text, 'the reference design no longer has the pitch point this test frees')
+    open(problem, 'w').write(text + '\noptimizer { algorithm: "DE" variant: JDE islands: 2 population: 5 generations: 3 seed: 3 }\n'
+                                   'reuse_optimizer { algorithm: "IHS" memory_size: 5 improvisations: 16 batch: 8 }\n')
+    for parameter, values, field, campaigns in [('cost.first_stage_reuses', [1, 10], 'first_stage_reuses', 3),  # one twin: it has no reuses
+                                                ('cost.learning_factor', [0.85, 0.9], 'learning_factor', 4)]:  # a twin per point
+        sweep_dir = os.path.join(out, field)
+        args = [srlv, 'sweep', '--config', problem, '--out', sweep_dir, '--reoptimize', '--parameter', parameter,
+                '--values', ','.join(map(str, values)), '--evaluators', '2', '--domain', str(random.randint(20, 220)), '--quiet', '--json']
+        r = subprocess.run(args, capture_output=True, text=True, timeout=300)
+        check(r.returncode == 0, f'--reoptimize {parameter}: exit {r.returncode}: {r.stderr[-500:]}')
+        if r.returncode != 0:
+            continue
+        printed = json.loads(r.stdout)
+        check(printed == json.load(open(os.path.join(sweep_dir, 'sweep.json'))), f'--reoptimize {parameter}: --json does not print sweep.json')
+        rows = {v['name']: v for v in json.load(open(os.path.join(sweep_dir, 'study.json')))['variants']}
+        check(len(rows) == campaigns and printed['campaigns'] == campaigns, f'{parameter}: {sorted(rows)}, not {campaigns} campaigns')
+        (s,) = printed['sweeps']
+        check(s['parameter'] == parameter and s['values'] == values, f'{parameter}: sweep {s["parameter"]} {s["values"]}')
+        for k, v in enumerate(values):
+            c = cost_at(field, v)
+            row = rows.get(f'{field}-{v:g}', {})
+            check(row.get('orbit_reached') is True and row.get('landed') is True, f'{parameter} {v}: the reference vehicle does not reach orbit and land')
+            check(abs(s['series'][0]['price_per_flight'][k] - c['price_per_flight']) <= 1e-9 * c['price_per_flight'],
+                  f'{parameter} {v}: re-optimised {s["series"][0]["price_per_flight"][k]} against srlv cost {c["price_per_flight"]}')
+            twin = rows.get(f'{field}-{v:g}_expendable' if campaigns == 4 else 'expendable', {})
+            check(abs(twin.get('price_per_flight', 0) - c['expendable_twin']['price_per_flight']) <= 1e-9 * c['price_per_flight'],
+                  f'{parameter} {v}: twin {twin.get("price_per_flight")} against srlv cost {c["expendable_twin"]["price_per_flight"]}')
+        if field == 'first_stage_reuses':
+            # The twin (the same stages, all the propellant burnt) overshoots the orbit: not a design,
+            # so no price in the sweep and no break-even.
+            twin_valid = rows['expendable']['orbit_reached'] is True
+            check(all((p is not None) == twin_valid for p in s['series'][0]['expendable_price_per_flight']), 'twin prices only where it reaches orbit')
+            check(list(printed['break_even_reuses']) == ['100'], 'break-even at the problem\'s 100 launches')
+        # --resume of a finished sweep runs no campaign again and gives the same sweep.
+        r = subprocess.run(args[:-1] + ['--resume'], capture_output=True, text=True, timeout=120)
+        check(r.returncode == 0 and json.load(open(os.path.join(sweep_dir, 'sweep.json'))) == printed, f'--resume {parameter}: exit {r.returncode}')
+    for bad, pattern in [(['--reoptimize', '--parameter', 'cost.total_laun'], r'--parameter: cost\.total_laun not in \{cost\.first_stage_reuses'),
+                         (['--values', '1,2'], r'--values requires --reoptimize'),
+                         (['--reoptimize', '--values', '1,2', '--evaluators', '0', '--threads', '5000'], r'--threads')]:
+        r = subprocess.run([srlv, 'sweep', '--config', problem, '--out', os.path.join(out, 'bad'), *bad], capture_output=True, text=True, timeout=60)
+        check(r.returncode == 2 and re.search(pattern, r.stderr), f'{bad}: exit {r.returncode}, {r.stderr!r}')
 
 for f in failures:
     print('FAIL', f)

@@ -27,7 +27,35 @@ std::vector<double> range(double lo, double hi, double step) {
   return out;
 }
 
+// Sets the swept parameter `path` of the cost parameters to `v`.
+void set_swept(CostParameters& p, const std::string& path, double v) {
+  if (path == "cost.first_stage_reuses") p.first_stage_reuses = static_cast<int>(std::lround(v));
+  else if (path == "cost.launches_per_year") p.launches_per_year = v;
+  else if (path == "cost.learning_factor") p.learning_factor = v;
+  else if (path == "cost.recovery_fraction") p.recovery_fraction = v;
+  else if (path == "cost.refurbishment_fraction") p.refurbishment_fraction = v;
+  else throw InputError("no swept cost parameter is named " + path);
+}
+
 }  // namespace
+
+const std::vector<SweptParameter>& swept_parameters() {
+  static const std::vector<SweptParameter> parameters{
+      {.path = "cost.first_stage_reuses", .axis_label = "flights of each first stage", .values = range(1, 20, 1), .per_programme = true, .expendable_depends = false},
+      {.path = "cost.launches_per_year", .axis_label = "launches per year", .values = range(1, 50, 1), .per_programme = true, .expendable_depends = true},
+      {.path = "cost.learning_factor", .axis_label = "learning factor", .values = range(0.75, 0.95, 0.01), .per_programme = false, .expendable_depends = true},
+      {.path = "cost.recovery_fraction", .axis_label = "recovery [fraction of operations]", .values = range(0, 0.5, 0.025), .per_programme = false,
+       .expendable_depends = false},
+      {.path = "cost.refurbishment_fraction", .axis_label = "refurbishment [fraction of manufacturing]", .values = range(0, 0.5, 0.025),
+       .per_programme = false, .expendable_depends = false}};
+  return parameters;
+}
+
+const SweptParameter* find_swept_parameter(const std::string& path) {
+  for (const auto& s : swept_parameters())
+    if (s.path == path) return &s;
+  return nullptr;
+}
 
 Repricer::Repricer(const VehicleDesign& design, const PropellantCatalog& propellants, const VehicleModelConstants& constants)
     : propellants_(propellants),
@@ -73,28 +101,20 @@ SweepReport run_sweeps(const Repricer& repricer, const CostParameters& base) {
     return s;
   };
   const std::vector<int> programmes{50, 100, 200};
-  const auto per_programme = [&](Sweep sweep, auto set) {
-    for (int total : programmes) {
-      auto p = base;
-      p.total_launches = total;
-      sweep.series.push_back(series(std::to_string(total) + " launches", p, sweep.values, set));
+  for (const auto& swept : swept_parameters()) {
+    Sweep sweep{swept.path, swept.axis_label, swept.values, {}};
+    const auto set = [&](CostParameters& p, double v) { set_swept(p, swept.path, v); };
+    if (swept.per_programme) {
+      for (int total : programmes) {
+        auto p = base;
+        p.total_launches = total;
+        sweep.series.push_back(series(std::to_string(total) + " launches", p, sweep.values, set));
+      }
+    } else {
+      sweep.series.push_back(series(std::to_string(base.total_launches) + " launches", base, sweep.values, set));
     }
-    return sweep;
-  };
-  report.sweeps.push_back(per_programme({"cost.first_stage_reuses", "flights of each first stage", range(1, 20, 1), {}},
-                                        [](CostParameters& p, double v) { p.first_stage_reuses = static_cast<int>(v); }));
-  report.sweeps.push_back(per_programme({"cost.launches_per_year", "launches per year", range(1, 50, 1), {}},
-                                        [](CostParameters& p, double v) { p.launches_per_year = v; }));
-  const auto single = [&](Sweep sweep, auto set) {
-    sweep.series.push_back(series(std::to_string(base.total_launches) + " launches", base, sweep.values, set));
-    return sweep;
-  };
-  report.sweeps.push_back(single({"cost.learning_factor", "learning factor", range(0.75, 0.95, 0.01), {}},
-                                 [](CostParameters& p, double v) { p.learning_factor = v; }));
-  report.sweeps.push_back(single({"cost.recovery_fraction", "recovery [fraction of operations]", range(0, 0.5, 0.025), {}},
-                                 [](CostParameters& p, double v) { p.recovery_fraction = v; }));
-  report.sweeps.push_back(single({"cost.refurbishment_fraction", "refurbishment [fraction of manufacturing]", range(0, 0.5, 0.025), {}},
-                                 [](CostParameters& p, double v) { p.refurbishment_fraction = v; }));
+    report.sweeps.push_back(std::move(sweep));
+  }
 
   auto& grid = report.grid;
   for (int n = 1; n <= 20; ++n) grid.reuses.push_back(n);

@@ -72,6 +72,25 @@ struct SweepReport {
   long repricings = 0;  // cost-model evaluations made
 };
 
+// A cost parameter the sweeps vary: its config path, its axis label (with its unit), the values
+// the in-process sweep takes, whether it is swept for each of 50, 100 and 200 total launches (or at
+// the design's own), and whether an expendable vehicle's price depends on it (the flights of each
+// first stage, recovery and refurbishment do not: an expendable has none of them).
+struct SweptParameter {
+  std::string path;
+  std::string axis_label;
+  std::vector<double> values;
+  bool per_programme = false;
+  bool expendable_depends = true;
+};
+
+// The one-parameter sweeps of run_sweeps, in its order: first-stage reuses 1-20, launches per year
+// 1-50, learning factor 0.75-0.95, recovery and refurbishment 0-50 %.
+const std::vector<SweptParameter>& swept_parameters();
+
+// The swept parameter named `path` (e.g. "cost.first_stage_reuses"), or null.
+const SweptParameter* find_swept_parameter(const std::string& path);
+
 // The sweeps around `base` (the design's own cost parameters): reuses 1-20 and launches per
 // year 1-50 for 50/100/200 total launches, learning factor 0.75-0.95, recovery 0-50 % of
 // operations, refurbishment 0-50 % of manufacturing, and the reuses x total launches grid.
