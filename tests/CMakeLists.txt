@@ -12,6 +12,7 @@ srlv_add_test(unit_vehicle SOURCES unit/vehicle_test.cpp DEPENDS srlv_vehicle LA
 srlv_add_test(unit_config SOURCES unit/config_test.cpp unit/config_ranges_test.cpp DEPENDS srlv_config LABELS unit)
 srlv_add_test(unit_model_factors SOURCES unit/model_factors_test.cpp DEPENDS srlv_config LABELS unit)
 srlv_add_test(unit_uncertainty SOURCES unit/uncertainty_test.cpp DEPENDS srlv_uncertainty LABELS unit)
+srlv_add_test(unit_config_number SOURCES unit/config_number_test.cpp DEPENDS srlv_study LABELS unit)
 srlv_add_test(unit_cost SOURCES unit/cost_test.cpp unit/cost_model_test.cpp unit/cost_calibration_test.cpp DEPENDS srlv_cost LABELS unit)
 srlv_add_test(unit_environment SOURCES unit/environment_test.cpp DEPENDS srlv_environment LABELS unit)
 srlv_add_test(unit_aerodynamics SOURCES unit/aerodynamics_test.cpp DEPENDS srlv_aerodynamics LABELS unit)
