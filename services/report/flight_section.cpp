@@ -215,13 +215,27 @@ void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
   trajectory.y_column = "altitude_km";
   trajectory.series = phase_series(phases, "downrange_km", 1, "altitude_m", 1e-3);
   const bool returns = std::any_of(phases.begin(), phases.end(), [](const Phase& p) { return !p.ascent; });
-  if (returns) {
-    const double site_km = facts.mode == ReuseMode::drl && facts.landing_downrange_m ? *facts.landing_downrange_m / 1e3 : 0.0;
-    if (facts.mode != ReuseMode::drl || facts.landing_downrange_m)
-      trajectory.series.push_back({facts.mode == ReuseMode::drl ? "landing site (DRL target)" : "landing site (the launch pad)", {site_km}, {0.0},
-                                   Series::Style::points, false});
+  std::optional<Series> landing_site;
+  if (returns && (facts.mode != ReuseMode::drl || facts.landing_downrange_m)) {
+    const double site_km = facts.mode == ReuseMode::drl ? *facts.landing_downrange_m / 1e3 : 0.0;
+    landing_site = Series{facts.mode == ReuseMode::drl ? "landing site (DRL target)" : "landing site (the launch pad)", {site_km}, {0.0},
+                          Series::Style::points, false};
+    trajectory.series.push_back(*landing_site);
   }
   report.plot(trajectory);
+  if (returns) {
+    // The return close up: the first stage's flight alone (its ascent phases and its return), at a
+    // scale where the landing site shows.
+    std::vector<Phase> first_stage;
+    for (const auto& ph : phases)
+      if (!ph.ascent || ph.label.starts_with("ascent: stage1")) first_stage.push_back(ph);
+    Plot close = trajectory;
+    close.name = "flight_return_trajectory";
+    close.title = "Altitude against downrange: the first stage, up and back";
+    close.series = phase_series(first_stage, "downrange_km", 1, "altitude_m", 1e-3);
+    if (landing_site) close.series.push_back(*landing_site);
+    report.plot(close);
+  }
 
   Plot track;
   track.name = "flight_ground_track";

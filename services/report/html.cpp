@@ -131,13 +131,14 @@ void Page::verdict(bool good, std::string_view text) {
 
 void Page::table(const Table& table) { body_ += table.html(); }
 
-void Page::figure(const RenderedPlot& plot) {
+void Page::figure(const RenderedPlot& plot) { body_ += figure_html(plot); }
+
+std::string figure_html(const RenderedPlot& plot) {
   if (plot.svg.empty()) {
-    body_ += fmt::format("<p class=\"verdict bad\">Plot '{}' not drawn: {} (its data: <a href=\"{}\">{}</a>)</p>\n", escape_html(plot.title),
-                         escape_html(plot.problem), escape_html(plot.csv_href), escape_html(plot.csv_href));
-    return;
+    return fmt::format("<p class=\"verdict bad\">Plot '{}' not drawn: {} (its data: <a href=\"{}\">{}</a>)</p>\n", escape_html(plot.title),
+                       escape_html(plot.problem), escape_html(plot.csv_href), escape_html(plot.csv_href));
   }
-  body_ += fmt::format("<figure id=\"plot-{0}\"><img alt=\"{1}\" src=\"data:image/svg+xml;base64,{2}\">"
+  return fmt::format("<figure id=\"plot-{0}\"><img alt=\"{1}\" src=\"data:image/svg+xml;base64,{2}\">"
                        "<figcaption>{1} (the data: <a href=\"{3}\">{3}</a>)</figcaption></figure>\n",
                        escape_html(plot.name), escape_html(plot.title), base64(plot.svg), escape_html(plot.csv_href));
 }

@@ -49,6 +49,9 @@ class Table {
 
 struct RenderedPlot;
 
+// A drawn plot as a figure (the SVG embedded), or the reason it is not drawn and its data's link.
+std::string figure_html(const RenderedPlot& plot);
+
 class Page {
  public:
   explicit Page(std::string title);

@@ -73,9 +73,10 @@ constexpr int kColourCount = sizeof(kColours) / sizeof(kColours[0]);
 constexpr const char* kLimitColour = "#C62828";
 
 std::string script_text(const Plot& p) {
-  std::string gp = fmt::format("set terminal svg size {},{} font 'sans,12' background rgb 'white' noenhanced\nset output {}\n", p.width_px,
+  // Alone or after other plots in the same gnuplot: nothing of theirs (ranges, arrows, data) carries over.
+  std::string gp = fmt::format("reset session\nset terminal svg size {},{} font 'sans,12' background rgb 'white' noenhanced\nset output {}\n", p.width_px,
                                p.height_px, gp_string(p.name + ".svg"));
-  gp += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\nset grid\nset key below box opaque\n", gp_string(p.title),
+  gp += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\nset grid\nset key outside right top box font ',10' spacing 0.9\n", gp_string(p.title),
                     gp_string(p.x_label), gp_string(p.y_label));
   gp += "set style fill solid 0.85 border rgb '#333333'\n";
   if (!p.x_tics.empty()) gp += "set xtics " + tics_text(p.x_tics) + "\n";
@@ -107,8 +108,13 @@ std::string script_text(const Plot& p) {
                                                                 : "lines lw 2";
     clauses.push_back(fmt::format("$s{} using 1:2 with {} lc rgb '{}'{} title {}", block, style, kColours[colour % kColourCount], s.dashed ? " dt 2" : "",
                                   gp_string(s.label)));
+    if (s.labelled)
+      clauses.push_back(fmt::format("$s{} using 1:2:({}) with labels offset char 1,0.8 left noenhanced notitle", block, gp_string(s.label)));
     ++block, ++colour;
   }
+  // Points alone would sit on the border, where autoscaling puts the extremes.
+  if (p.boxes.empty() && std::all_of(p.series.begin(), p.series.end(), [](const Series& s) { return s.style == Series::Style::points; }))
+    gp += "set offsets graph 0.08, graph 0.2, graph 0.1, graph 0.1\n";
   for (const auto& b : p.boxes) {
     if (b.value.empty()) continue;
     gp += fmt::format("$b{} << EOD\n", block);
@@ -155,7 +161,7 @@ void Boxes::add(std::string name, double v, double x0, double x1, double y0, dou
 Series thinned(Series s, std::size_t max_points) {
   const std::size_t n = std::min(s.x.size(), s.y.size());
   if (n <= max_points || max_points < 2) return s;
-  Series out{s.label, {}, {}, s.style, s.dashed};
+  Series out{s.label, {}, {}, s.style, s.dashed, s.labelled};
   for (std::size_t k = 0; k < max_points; ++k) {
     const std::size_t i = k * (n - 1) / (max_points - 1);
     out.x.push_back(s.x[i]);
@@ -167,18 +173,33 @@ Series thinned(Series s, std::size_t max_points) {
 std::vector<RenderedPlot> render_plots(const std::vector<Plot>& plots, const fs::path& report_dir) {
   fs::create_directories(report_dir);
   const bool have_gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  // Every script first, then one gnuplot for them all (a process start per plot costs more than the
+  // drawing); a plot that did not come out is drawn again alone, for its own error.
+  std::string scripts;
+  for (const auto& p : plots) {
+    std::ofstream(report_dir / (p.name + ".csv")) << csv_text(p);
+    fs::remove(report_dir / (p.name + ".svg"));
+    if (!has_data(p) || !have_gnuplot) continue;
+    std::ofstream(report_dir / (p.name + ".gp")) << script_text(p);
+    scripts += ' ' + shell_quoted(p.name + ".gp");
+  }
+  if (!scripts.empty()) {
+    const std::string command = fmt::format("cd {} && gnuplot{} > /dev/null 2>&1", shell_quoted(report_dir.string()), scripts);
+    if (std::system(command.c_str()) != 0) {
+      // Drawn again one by one below.
+    }
+  }
   std::vector<RenderedPlot> out;
   for (const auto& p : plots) {
     RenderedPlot r{p.name, p.title, {}, "report/" + p.name + ".csv", {}};
-    std::ofstream(report_dir / (p.name + ".csv")) << csv_text(p);
     const fs::path svg = report_dir / (p.name + ".svg");
-    fs::remove(svg);
     if (!has_data(p)) {
       r.problem = "no data to plot";
     } else if (!have_gnuplot) {
       r.problem = "gnuplot is not installed";
+    } else if (r.svg = fs::exists(svg) ? read_file(svg) : std::string(); r.svg.find("</svg>") != std::string::npos) {
+      // Drawn by the shared gnuplot.
     } else {
-      std::ofstream(report_dir / (p.name + ".gp")) << script_text(p);
       const std::string log = p.name + ".gp.log";
       const std::string command = fmt::format("cd {} && gnuplot {} > {} 2>&1", shell_quoted(report_dir.string()), shell_quoted(p.name + ".gp"), shell_quoted(log));
       const int status = std::system(command.c_str());

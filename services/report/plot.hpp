@@ -16,6 +16,7 @@ struct Series {
   std::vector<double> x, y;
   Style style = Style::lines;
   bool dashed = false;
+  bool labelled = false;  // each point also carries the series' label on the graph
 };
 
 // A set of boxes of one legend entry: bars of a bar chart, the bins of a histogram, the arms of a
@@ -51,7 +52,7 @@ struct Plot {
   std::vector<Tic> x_tics, y_tics;  // empty: gnuplot's own
   bool y_from_zero = false;         // the y axis starts at 0 (bars, accelerations, pressures)
   bool equal_axes = false;          // the same scale on both axes (a ground track)
-  int width_px = 900, height_px = 480;
+  int width_px = 1000, height_px = 480;
 };
 
 struct RenderedPlot {

@@ -120,11 +120,26 @@ Table field_table(const nlohmann::json& document, const std::string& source, con
 
 ReportBuilder::ReportBuilder(fs::path dir, std::string title) : dir_(std::move(dir)), page_(std::move(title)) {}
 
-void ReportBuilder::plot(const Plot& plot) { page_.figure(render_plots({plot}, dir_ / "report").front()); }
+namespace {
+// A plot's place in the page until it is drawn.
+std::string plot_marker(std::size_t k) { return fmt::format("<!--srlv-plot-{}-->", k); }
+}  // namespace
 
-fs::path ReportBuilder::write() const {
+void ReportBuilder::plot(Plot plot) {
+  page_.raw_html(plot_marker(plots_.size()));
+  plots_.push_back(std::move(plot));
+}
+
+fs::path ReportBuilder::write() {
+  std::string html = page_.html();
+  const auto rendered = render_plots(plots_, dir_ / "report");
+  for (std::size_t k = 0; k < rendered.size(); ++k) {
+    const auto marker = plot_marker(k);
+    const auto at = html.find(marker);
+    if (at != std::string::npos) html.replace(at, marker.size(), figure_html(rendered[k]));
+  }
   const auto path = dir_ / "report.html";
-  write_text_file(path.string(), page_.html());
+  write_text_file(path.string(), html);
   return path;
 }
 

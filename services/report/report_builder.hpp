@@ -47,13 +47,15 @@ class ReportBuilder {
   ReportBuilder(fs::path dir, std::string title);
   Page& page() { return page_; }
   const fs::path& dir() const { return dir_; }
-  void plot(const Plot& plot);
-  // Writes DIR/report.html and returns its path.
-  fs::path write() const;
+  // Adds a plot at this place of the page; the plots are drawn together when the page is written.
+  void plot(Plot plot);
+  // Draws the plots, writes DIR/report.html and returns its path.
+  fs::path write();
 
  private:
   fs::path dir_;
   Page page_;
+  std::vector<Plot> plots_;
 };
 
 // The kinds of folder and their pages (one function per kind; the flight section is shared by the

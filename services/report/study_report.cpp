@@ -63,7 +63,7 @@ void study_page(ReportBuilder& report) {
                Table::text(v.value("error", ""))});
     if (v.contains("gtow_kg") && v.at("gtow_kg").is_number() && v.contains("price_per_kg") && v.at("price_per_kg").is_number())
       p.series.push_back({name + (v.value("orbit_reached", false) ? "" : " (orbit not reached)"), {v.at("gtow_kg").get<double>() / 1e3},
-                          {v.at("price_per_kg").get<double>()}, Series::Style::points, false});
+                          {v.at("price_per_kg").get<double>()}, Series::Style::points, false, true});
   }
   page.table(t);
   report.plot(p);

@@ -179,13 +179,13 @@ def render(browser, page, name):
     load_s = time.monotonic() - started
     result = browser.send("Runtime.evaluate", {"expression": IMAGES_JS, "awaitPromise": True, "returnByValue": True}, session=session)
     state = json.loads(result["result"]["value"])
-    dom = browser.send("Runtime.evaluate", {"expression": "document.documentElement.outerHTML", "returnByValue": True},
-                       session=session)["result"]["value"]
-    metrics = browser.send("Page.getLayoutMetrics", session=session)
-    height = min(12000, int(metrics.get("cssContentSize", metrics.get("contentSize"))["height"]))
-    shot = browser.send("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True,
-                                                   "clip": {"x": 0, "y": 0, "width": 1280, "height": height, "scale": 0.5}},
-                        session=session, timeout=60)
+    # The DOM without the images' data (checked above), which would only slow its transfer.
+    dom = browser.send("Runtime.evaluate", {"expression": "(() => { const c = document.documentElement.cloneNode(true); "
+                                            "c.querySelectorAll('img').forEach(i => i.removeAttribute('src')); return c.outerHTML; })()",
+                                            "returnByValue": True}, session=session)["result"]["value"]
+    # The first screen of the page (its verdicts and first tables) as the artifact: a whole-page
+    # capture costs seconds per page.
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session=session, timeout=60)
     (artifacts / f"{name}.png").write_bytes(base64.b64decode(shot["data"]))
     errors = console_errors(browser.events, session)
     browser.send("Target.closeTarget", {"targetId": target})
