@@ -47,13 +47,18 @@ WrittenReport write_report(const fs::path& dir) {
                                  dir.string()));
   const std::string name = fs::absolute(dir).lexically_normal().filename().string();
   ReportBuilder builder(dir, fmt::format("srlv {} report: {}", folder_kind_name(*kind), name.empty() ? dir.string() : name));
-  switch (*kind) {
-    case FolderKind::campaign: campaign_page(builder); break;
-    case FolderKind::study: study_page(builder); break;
-    case FolderKind::sweep: sweep_page(builder); break;
-    case FolderKind::sensitivity: sensitivity_page(builder); break;
-    case FolderKind::montecarlo: montecarlo_page(builder); break;
-    case FolderKind::simulate: simulate_page(builder); break;
+  try {
+    switch (*kind) {
+      case FolderKind::campaign: campaign_page(builder); break;
+      case FolderKind::study: study_page(builder); break;
+      case FolderKind::sweep: sweep_page(builder); break;
+      case FolderKind::sensitivity: sensitivity_page(builder); break;
+      case FolderKind::montecarlo: montecarlo_page(builder); break;
+      case FolderKind::simulate: simulate_page(builder); break;
+    }
+  } catch (const nlohmann::json::exception& e) {  // JSON, but not of its command's contract (README)
+    throw InputError(fmt::format("{}: a {} folder whose JSON is not what srlv {} writes: {}", dir.string(), folder_kind_name(*kind),
+                                 *kind == FolderKind::campaign ? "optimize" : folder_kind_name(*kind), e.what()));
   }
   return {*kind, builder.write()};
 }
