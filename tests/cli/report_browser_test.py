@@ -277,6 +277,11 @@ try:
     tiny = with_changes(problem, work / "tiny.pbtxt", [("improvisations: 4000", "improvisations: 40")])
     # No feasible design: 50 t of payload for a vehicle whose bounds (Table 6.4) are sized for 500 kg.
     heavy = with_changes(problem, work / "heavy.pbtxt", [("improvisations: 4000", "improvisations: 40"), ("payload_mass_kg: 500", "payload_mass_kg: 50000")])
+    # A campaign that finds a feasible design at once: the reference design with its top stage's burn
+    # time and the boostback free within +-0.5 s and +-0.2 s of its values (it reaches the orbit and lands).
+    feasible = with_changes(design, work / "feasible.pbtxt", [("burn_time_s { value: 496.1 }", "burn_time_s { min: 495.6 max: 496.6 }"),
+                                                               ("boostback_time_s { value: 29.71 }", "boostback_time_s { min: 29.5 max: 29.9 }")],
+                            extra="\nreuse_optimizer { improvisations: 40 }\n")
     # A design that does not land: the reference design's boostback cut to 1 s, so that the stage falls far downrange.
     crash = work / "no_landing.pbtxt"
     text = design.read_text()
@@ -289,7 +294,7 @@ try:
                      'variant { name: "e9" }\n'
                      'variant { name: "e5" set { path: "stage[0].engines" value: "5" } }\n')
     folders = {}
-    run("optimize", "--config", tiny, "--out", work / "campaign", "--generations", 2, "--evaluators", 0)
+    run("optimize", "--config", feasible, "--out", work / "campaign", "--generations", 2, "--evaluators", 0)
     folders["campaign"] = work / "campaign"
     run("optimize", "--config", heavy, "--out", work / "failed_campaign", "--generations", 2, "--evaluators", 0, ok=(0, 1))
     folders["failed_campaign"] = work / "failed_campaign"
@@ -316,8 +321,9 @@ try:
 
     expected_kind = {"campaign": "campaign", "failed_campaign": "campaign", "simulate": "simulate", "no_landing": "simulate", "sweep": "sweep",
                      "study": "study", "empty_study": "study", "sensitivity": "sensitivity", "montecarlo": "montecarlo"}
-    must_say = {"failed_campaign": "No feasible design", "no_landing": "does NOT land", "empty_study": "The study is empty",
-                "campaign": "Best fitness per island", "simulate": "The first stage lands"}
+    must_say = {"failed_campaign": ["No feasible design"], "no_landing": ["does NOT land"], "empty_study": ["The study is empty"],
+                "campaign": ["A feasible design", "The first stage lands", "Best fitness per island", "Pareto front"],
+                "simulate": ["The first stage lands"]}
     # Figures the tables must carry from their JSON (a lower bound: each kind's main table).
     minimum = {"campaign": 40, "failed_campaign": 20, "simulate": 25, "no_landing": 25, "sweep": 3, "study": 10, "empty_study": 0,
                "sensitivity": 10, "montecarlo": 10}
@@ -346,8 +352,8 @@ try:
             bad = [i["alt"] for i in images if not (i["decoded"] and i["w"] > 0 and i["h"] > 0 and i["data"])]
             check(not bad, f"{name}: images that do not decode, have no size or are not embedded: {bad}")
             check(state["external"] == 0, f"{name}: {state['external']} scripts or network references")
-            if name in must_say:
-                check(must_say[name] in state["text"], f"{name}: the page does not say '{must_say[name]}'")
+            for words in must_say.get(name, []):
+                check(words in state["text"], f"{name}: the page does not say '{words}'")
             figures = check_tables(dom, page, name, minimum[name])
             if name == "campaign":
                 # The DOM of the protocol session is the one `chromium --dump-dom` prints (its
