@@ -116,5 +116,21 @@ TEST_F(VehicleAssembly, DesignsThatCannotBeBuiltAreInfeasibleWithAReason) {
   }
 }
 
+TEST(VehicleWarnings, BottomNozzleWiderThanTheStage) {
+  // The thesis's De <= Ds on the bottom stage: Falcon 9's 0.988 m exit on 3.66 m holds it; a 3.7 m
+  // exit breaks it, one predicate for the optimiser's constraint and the fixed design's warning.
+  auto design = falcon9(ReuseMode::expendable);
+  EXPECT_FALSE(bottom_nozzle_wider_than_stage(design));
+  EXPECT_TRUE(vehicle_warnings(design).empty());
+  design.stages.front().exit_diameter_m = 3.7;
+  const auto wide = bottom_nozzle_wider_than_stage(design);
+  ASSERT_TRUE(wide);
+  EXPECT_NE(wide->find("stage 1"), std::string::npos) << *wide;
+  EXPECT_EQ(vehicle_warnings(design), std::vector<std::string>{*wide});
+  design.stages.back().exit_diameter_m = 3.7;  // an upper stage's exit is the interstage's business (config), not this one
+  design.stages.front().exit_diameter_m = 0.988;
+  EXPECT_FALSE(bottom_nozzle_wider_than_stage(design));
+}
+
 }  // namespace
 }  // namespace srlv
