@@ -23,6 +23,7 @@ struct OptimizeOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> generations;
   std::string resume_dir;  // continue the campaign whose checkpoint is there
+  std::string security_dir;  // DDS Security material (deploy/security/make-security.sh); empty: none
   bool quiet = false;
 };
 

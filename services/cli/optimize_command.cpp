@@ -7,9 +7,11 @@
 #include <csignal>
 #include <iostream>
 
+#include "bus.hpp"
 #include "campaign.hpp"
 #include "commands.hpp"
 #include "optimize.hpp"
+#include "srlv/core/error.hpp"
 
 namespace srlv::cli {
 namespace {
@@ -27,6 +29,13 @@ const std::atomic<bool>& interrupt_on_signals() {
 
 int run_optimize(const OptimizeOptions& o) {
   const auto& stop = interrupt_on_signals();
+  if (!o.security_dir.empty()) {
+    try {
+      wire::use_security(o.security_dir);  // this process's Bus and its evaluator processes'
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }
   coordinator::CampaignOptions c;
   c.config_path = o.config_path;
   c.out_dir = o.resume_dir.empty() ? o.out_dir : o.resume_dir;
@@ -69,6 +78,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
   cmd->add_option("--generations", o->generations, "Generations (overrides optimizer.generations)");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
+  cmd->add_option("--security", o->security_dir, "DDS Security folder (deploy/security/make-security.sh) of the campaign's processes");
   cmd->callback([o] {
     const int status = run_optimize(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);

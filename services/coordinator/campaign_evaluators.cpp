@@ -263,6 +263,7 @@ EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count,
   std::vector<std::string> words{executable};
   for (const auto& c : campaigns) words.insert(words.end(), {"--campaign", c});
   words.insert(words.end(), {"--domain", d, "--threads", "1"});
+  if (!wire::security_dir().empty()) words.insert(words.end(), {"--security", wire::security_dir()});  // with the evaluator's identity
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "bus.hpp"
 #include "campaign.hpp"
 #include "srlv/config/document.hpp"
 #include "srlv/core/error.hpp"
@@ -32,10 +33,16 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "Random seed");
   app.add_option("--generations", o.generations, "Generations");
   app.add_flag("--quiet", quiet, "No progress line");
+  std::string security;
+  app.add_option("--security", security, "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed");
   try {
     app.parse(argc, argv);
+    if (!security.empty()) srlv::wire::use_security(security);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input (exit 2), as in srlv
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
   }
   if (!resume_dir.empty()) {
     o.out_dir = resume_dir;

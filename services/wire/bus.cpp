@@ -2,7 +2,9 @@
 
 #include <dds/dds.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -58,8 +60,51 @@ std::string host_name() {
   return name;
 }
 
+namespace {
+
+std::string& security_directory() {
+  static std::string dir;
+  return dir;
+}
+
+const char* role_name(Role role) { return role == Role::coordinator ? "coordinator" : role == Role::evaluator ? "evaluator" : "monitor"; }
+
+// "file:/absolute/path" of a file of the security folder, which must exist.
+std::string security_file(const std::string& dir, const std::string& leaf) {
+  std::error_code error;
+  const auto path = std::filesystem::absolute(std::filesystem::path(dir) / leaf, error);
+  if (error || !std::filesystem::is_regular_file(path))
+    throw std::invalid_argument("--security " + dir + ": no " + leaf + " (deploy/security/make-security.sh makes it)");
+  return "file:" + path.string();
+}
+
+// The Cyclone DDS configuration of a secured participant of `role`: CYCLONEDDS_URI (a
+// comma-separated list of files and XML fragments, merged in order) and the Security block.
+std::string secure_config(Role role) {
+  const std::string& dir = security_directory();
+  const std::string name = role_name(role);
+  const std::string ca = security_file(dir, "ca.pem");
+  const std::string block = "<CycloneDDS><Domain id=\"any\"><Security><Authentication><IdentityCA>" + ca +
+                            "</IdentityCA><IdentityCertificate>" + security_file(dir, name + ".pem") + "</IdentityCertificate><PrivateKey>" +
+                            security_file(dir, name + "_key.pem") + "</PrivateKey></Authentication><AccessControl><PermissionsCA>" + ca +
+                            "</PermissionsCA><Governance>" + security_file(dir, "governance.p7s") + "</Governance><Permissions>" +
+                            security_file(dir, "permissions.p7s") + "</Permissions></AccessControl><Cryptographic/></Security></Domain></CycloneDDS>";
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  return uri && *uri ? std::string(uri) + "," + block : block;
+}
+
+}  // namespace
+
+void use_security(const std::string& dir) {
+  for (const char* leaf : {"ca.pem", "governance.p7s", "permissions.p7s"}) security_file(dir, leaf);
+  security_directory() = dir;
+}
+
+const std::string& security_dir() { return security_directory(); }
+
 struct Bus::Entities {
   dds_entity_t participant = 0, publisher = 0, subscriber = 0, waitset = 0, guard = 0;
+  dds_entity_t domain = 0;  // the secured domain this Bus created (0: none, or another Bus's)
   dds_entity_t problem_topic = 0, assignment_topic = 0, result_topic = 0, status_topic = 0, progress_topic = 0;
   dds_entity_t progress_writer = 0, progress_reader = 0;
   dds_entity_t problem_writer = 0, assignment_writer = 0, result_writer = 0, status_writer = 0;
@@ -102,6 +147,13 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
   e.nonce = (static_cast<std::uint64_t>(random()) << 32) ^ random();
   e.coordinator_id = host_name() + ":" + std::to_string(getpid()) + ":" + std::to_string(e.nonce);
   try {
+    if (!security_dir().empty()) {
+      // The domain made with the Security block (once per process and domain: a second Bus of the
+      // domain joins it, PRECONDITION_NOT_MET).
+      const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(domain), secure_config(role).c_str());
+      if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET) check(d, "create_domain (DDS Security)");
+      if (d > 0) e.domain = d;  // deleted with this Bus
+    }
     e.participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
     const std::string partition = role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign;
     dds_qos_t* pq = dds_create_qos();
@@ -168,6 +220,7 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
     dds_delete_qos(work);
   } catch (...) {
     if (e.participant > 0) dds_delete(e.participant);
+    if (e.domain > 0) dds_delete(e.domain);
     delete e_;
     throw;
   }
@@ -175,6 +228,7 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
 
 Bus::~Bus() {
   dds_delete(e_->participant);  // peers see our writers go at once (notes/dds.md section 4.4)
+  if (e_->domain > 0) dds_delete(e_->domain);
   delete e_;
 }
 

@@ -6,8 +6,12 @@
 //            assignee's id, the assignment's problem hash and owner, and a fitness of -1e300;
 //   problem  publishes a fake Problem for the campaign (FILE's text) with the real problem's hash
 //            and model version, copied from the real Problem, as soon as it sees it;
-//   ghost    announces an evaluator of capacity N (default 4) and never answers.
-// Prints what it did on stdout ("forged N", "problems N", "ghost assignments N") and exits 0 after S seconds.
+//   ghost    announces an evaluator of capacity N (default 4) and never answers;
+//   blind    sees nothing and sends anyway, every 100 ms: a fake Problem for the campaign (FILE's
+//            text) and forged Results (fitness -1e300) for batches 1-50, candidates 0-19 (the attack
+//            of a participant that DDS Security keeps out: it matches no one).
+// Prints what it did on stdout ("forged N", "problems N", "ghost assignments N", "blind problems N
+// results M") and exits 0 after S seconds.
 #include <unistd.h>
 
 #include <atomic>
@@ -97,6 +101,27 @@ int main(int argc, char** argv) {
       bus.wait(50);
     }
     std::cout << "problems " << count << std::endl;
+    return 0;
+  }
+  if (mode == "blind") {
+    std::ifstream in(arg(argc, argv, "--config", ""));
+    std::stringstream text;
+    text << in.rdbuf();
+    wire::Bus as_coordinator(domain, campaign, wire::Role::coordinator);
+    wire::Bus as_evaluator(domain, campaign, wire::Role::evaluator);
+    long results = 0;
+    while (running()) {
+      as_coordinator.publish(wire::ProblemMessage{campaign, text.str(), wire::model_version(), 1, "blind"});
+      ++count;
+      for (std::uint64_t batch = 1; batch <= 50; ++batch)
+        for (std::uint32_t index = 0; index < 20; ++index) {
+          wire::ResultMessage r{campaign, batch, index, "blind:1", {-1e300}, 0, 4, 1, 1, 0, {}};
+          as_evaluator.publish(r);
+          ++results;
+        }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    std::cout << "blind problems " << count << " results " << results << std::endl;
     return 0;
   }
   std::cerr << "hostile_peer: unknown mode " << mode << '\n';
