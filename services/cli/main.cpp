@@ -6,13 +6,14 @@
 #include "commands.hpp"
 #include "srlv/config/document.hpp"
 #include "srlv/core/error.hpp"
+#include "version.hpp"
 
 
 
 int main(int argc, char** argv) {
   CLI::App app{"srlv: design, price and optimise small reusable launch vehicles"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("srlv ") + SRLV_VERSION + " (git " + SRLV_GIT_COMMIT + ")");
+  app.set_version_flag("--version", srlv::cli::version_text());
   srlv::cli::add_vehicle_command(app);
   srlv::cli::add_cost_command(app);
   srlv::cli::add_simulate_command(app);

@@ -31,6 +31,7 @@
 #include "srlv/problem/launcher_problem.hpp"
 #include "srlv/problem/reuse_problem.hpp"
 #include "vehicle_report.hpp"
+#include "version.hpp"
 
 namespace srlv::coordinator {
 namespace {
@@ -311,6 +312,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   };
   const auto stopped = [&] { return stop && stop->load(); };
   fs::create_directories(out);
+  write_text(out / "version.txt", cli::version_text() + "\n");  // the build that (last) wrote this folder
 
   // The evaluators: threads of this process, or evaluator processes on DDS (one partition per
   // campaign): started here and stopped with the campaign, or started by others.

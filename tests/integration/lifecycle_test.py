@@ -176,6 +176,8 @@ r = subprocess.run([srlv, 'optimize', '--config', problem, '--out', os.path.join
 check(r.returncode == 0 and 'gen ' in r.stderr and '\r' not in r.stderr, f'progress into a pipe: exit {r.returncode}, {r.stderr[:200]!r}')
 r = subprocess.run([srlv, '--version'], capture_output=True, text=True, timeout=10)
 check(r.returncode == 0 and re.match(r'srlv \d+\.\d+\.\d+ \(git \w+\)', r.stdout), f'srlv --version: {r.returncode} {r.stdout!r}')
+version_txt = os.path.join(work, 'piped', 'version.txt')
+check(os.path.exists(version_txt) and open(version_txt).read() == r.stdout, 'the results folder has no version.txt of srlv --version')
 
 idle_s = time.time() - idle_t0
 if idle_s < 10:
