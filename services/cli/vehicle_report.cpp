@@ -13,6 +13,16 @@ constexpr double kSeaLevelPressure_Pa = 101325.0;
 
 const char* kind_name(StageKind k) { return k == StageKind::solid ? "SOLID" : "LIQUID"; }
 
+// Summerfield's criterion of flow separation: the flow leaves the wall of an overexpanded nozzle once
+// the exit pressure falls below about 0.4 of the ambient (Sutton and Biblarz, Rocket Propulsion
+// Elements, section 3.3: 0.25 to 0.4). A nozzle that separates at sea level, or whose ideal thrust
+// there is not positive (a vacuum engine: -8 kN), has no sea-level thrust or Isp to report.
+constexpr double kSummerfieldSeparationRatio = 0.4;
+bool operable_at_sea_level(const Stage& s) {
+  return s.design.exit_pressure_Pa >= kSummerfieldSeparationRatio * kSeaLevelPressure_Pa && s.thrust_N(kSeaLevelPressure_Pa) > 0;
+}
+nlohmann::json at_sea_level(const Stage& s, double value) { return operable_at_sea_level(s) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
 }  // namespace
 
 nlohmann::json vehicle_json(const PricedDesign& priced) {
@@ -29,9 +39,10 @@ nlohmann::json vehicle_json(const PricedDesign& priced) {
                       {"propellant", s.design.propellant},
                       {"engines", s.design.engines},
                       {"thrust_vac_N", s.thrust_vac_N},
-                      {"thrust_sl_N", s.thrust_N(kSeaLevelPressure_Pa)},
+                      {"thrust_sl_N", at_sea_level(s, s.thrust_N(kSeaLevelPressure_Pa))},  // null: not operable there
                       {"isp_vac_s", s.engine.isp_vac_s},
-                      {"isp_sl_s", s.engine.isp_s(kSeaLevelPressure_Pa)},
+                      {"isp_sl_s", at_sea_level(s, s.engine.isp_s(kSeaLevelPressure_Pa))},
+                      {"operable_at_sea_level", operable_at_sea_level(s)},
                       {"mass_flow_kgps", s.mass_flow_kgps},
                       {"expansion_ratio", s.engine.expansion_ratio},
                       {"throat_diameter_m", s.engine.throat_diameter_m},
@@ -71,9 +82,14 @@ std::string vehicle_text(const PricedDesign& priced) {
   for (const auto& s : v.stages) kinds.push_back(fmt::format("{} {} x{}", kind_name(s.design.kind), s.design.propellant, s.design.engines));
   t.add_row(kinds);
   row("vacuum thrust [kN]", [](const Stage& s) { return s.thrust_vac_N / 1e3; }, 1);
-  row("sea-level thrust [kN]", [](const Stage& s) { return s.thrust_N(kSeaLevelPressure_Pa) / 1e3; }, 1);
+  const auto sea_level_row = [&](const std::string& label, auto value_of) {
+    std::vector<std::string> cells{label};
+    for (const auto& s : v.stages) cells.push_back(operable_at_sea_level(s) ? fixed(value_of(s), 1) : "not operable at sea level");
+    t.add_row(cells);
+  };
+  sea_level_row("sea-level thrust [kN]", [](const Stage& s) { return s.thrust_N(kSeaLevelPressure_Pa) / 1e3; });
   row("vacuum Isp [s]", [](const Stage& s) { return s.engine.isp_vac_s; }, 1);
-  row("sea-level Isp [s]", [](const Stage& s) { return s.engine.isp_s(kSeaLevelPressure_Pa); }, 1);
+  sea_level_row("sea-level Isp [s]", [](const Stage& s) { return s.engine.isp_s(kSeaLevelPressure_Pa); });
   row("mass flow [kg/s]", [](const Stage& s) { return s.mass_flow_kgps; }, 1);
   row("expansion ratio [-]", [](const Stage& s) { return s.engine.expansion_ratio; }, 1);
   row("propellant [kg]", [](const Stage& s) { return s.propellant_mass_kg; }, 0);

@@ -2,7 +2,7 @@
 """The command-line contracts of DESIGN.md on the real executable: JSON fields of `vehicle --json`,
 exit status 2 and file:line:field for bad configs, and unknown commands refused.
 Usage: cli_contract_test.py SRLV EXAMPLES_DIR TEST_DATA_DIR"""
-import json, os, subprocess, sys, tempfile
+import json, os, re, subprocess, sys, tempfile
 
 srlv, examples, data = sys.argv[1:4]
 failures = []
@@ -25,6 +25,22 @@ for stage in out.get('stages', []):
 for key in ['gtow_kg', 'inert_mass_kg', 'fairing_mass_kg', 'length_m']:
     check(key in out.get('vehicle', {}), f'vehicle --json: vehicle lacks {key}')
 check(len(out.get('stages', [])) == 2, 'vehicle --json: the Falcon 9 has two stages')
+
+# Sea level: a nozzle whose exit pressure is below 0.4 of the ambient separates there (Summerfield's
+# criterion, Sutton and Biblarz section 3.3): no sea-level thrust or Isp (null, and the flag), never a
+# negative number. The reference design's exit pressures (examples): 0.6772 bar (stage 1, above
+# 0.4 x 1.01325 = 0.405 bar) and 0.03849 bar (stage 2, a vacuum engine).
+r = run('vehicle', '--config', os.path.join(examples, 'reference_500kg_rp1_design.pbtxt'), '--json')
+stages = json.loads(r.stdout).get('stages', []) if r.returncode == 0 else []
+check(len(stages) == 2, f'vehicle --json of the reference design: {r.returncode} {r.stderr[-200:]}')
+if len(stages) == 2:
+    first, second = stages
+    check(first['operable_at_sea_level'] is True and first['thrust_sl_N'] > 0 and 0 < first['isp_sl_s'] < first['isp_vac_s'],
+          f'the first stage works at sea level, below its vacuum Isp: {first["thrust_sl_N"]}, {first["isp_sl_s"]}')
+    check(second['operable_at_sea_level'] is False and second['thrust_sl_N'] is None and second['isp_sl_s'] is None,
+          f'the vacuum stage is not operable at sea level: {second["thrust_sl_N"]}, {second["isp_sl_s"]}')
+text = run('vehicle', '--config', os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')).stdout
+check('not operable at sea level' in text and not re.search(r'sea-level (thrust|Isp).*\s-\d', text), 'srlv vehicle prints a negative sea-level value')
 for stage in out.get('stages', []):
     check('tfu_cost' in stage, 'vehicle --json: a stage lacks tfu_cost')
 
