@@ -27,7 +27,7 @@ if command -v "$clangxx" >/dev/null; then
   corpus="$fuzz_build/corpus"
   mkdir -p "$corpus" "$fuzz_build/crashes"
   cp examples/*.pbtxt tests/data/*.pbtxt "$corpus/"
-  "$fuzz_build/tests/fuzz/fuzz_config" -max_total_time="${FUZZ_SECONDS:-600}" -max_len=65536 -timeout=10 \
+  "$fuzz_build/bin/fuzz_config" -max_total_time="${FUZZ_SECONDS:-600}" -max_len=65536 -timeout=10 \
     -artifact_prefix="$fuzz_build/crashes/" "$corpus" || status=1
 else
   echo "fuzz-config: no $clangxx: libFuzzer skipped (the mutation sweep ran)"
