@@ -248,6 +248,10 @@ bool Bus::publish(const AssignmentMessage& m) {
   const dds_return_t rc = dds_write(e_->assignment_writer, &s);
   if (rc == DDS_RETCODE_TIMEOUT) return false;
   check(rc, "write Assignment");
+  // Every candidate is an instance of its own (campaign, batch, index): unregistered once written, so
+  // that neither side keeps per-instance state for the whole campaign (the readers skip the
+  // dispose this sends, an invalid sample).
+  dds_unregister_instance(e_->assignment_writer, &s);
   return true;
 }
 
@@ -255,6 +259,7 @@ void Bus::publish(const ResultMessage& m) {
   srlv_wire_Result s{c_str(m.campaign), m.batch,     m.index,           c_str(m.evaluator), m.problem_hash, m.owner, sequence_of(m.objectives),
                      m.violation,       m.fitness_case, m.price_per_flight, m.gtow_kg,   m.seconds,      c_str(m.error)};
   check(dds_write(e_->result_writer, &s), "write Result");
+  dds_unregister_instance(e_->result_writer, &s);  // as an Assignment's: no state kept per candidate
 }
 
 void Bus::publish(const StatusMessage& m) {
