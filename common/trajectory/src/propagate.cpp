@@ -30,6 +30,7 @@ struct Integration {
   const PropagationContext& context;
   std::vector<Root> roots;
   long rhs_calls = 0;
+  long rhs_budget = 0;  // what is left of the flight's kMaxRhsCallsPerFlight
   // The conditions of the last state asked for. The method's last stage, the root functions and
   // the record all look at the end of a step, the same (t, y) (Dormand-Prince is first same as
   // last): computed once there. Exact comparison, so the results do not change.
@@ -53,9 +54,17 @@ Vec3 horizontal(const LocalFrame& f, double heading_rad) {
 
 double heading_of(const LocalFrame& f, const Vec3& v) { return std::atan2(v.dot(f.east), v.dot(f.north)); }
 
+// The work of one flight (one FlightRecord) is bounded. ERKStepSetMaxNumSteps bounds the steps of
+// one ERKStepEvolve call only, and in one-step mode every call is one step; a three-stage candidate
+// was seen to keep an evaluator busy for minutes (phases that end again and again at once, or a
+// step size that collapses). A nominal ascent takes a few thousand evaluations, a solved return
+// some tens of thousands: past this bound the right-hand side refuses, the integrator stops and the
+// flight ends as an integrator failure, an infeasible design with its reason.
+constexpr long kMaxRhsCallsPerFlight = 2000000;
+
 int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto& in = *static_cast<Integration*>(user);
-  ++in.rhs_calls;
+  if (++in.rhs_calls > in.rhs_budget) return -1;
   const double* s = N_VGetArrayPointer(y);
   double* d = N_VGetArrayPointer(ydot);
   const Vec3 r(s[0], s[1], s[2]), v(s[3], s[4], s[5]);
@@ -279,8 +288,16 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   return c;
 }
 
+namespace {
+PhaseStop work_exhausted(double t_s) {
+  return {StopReason::failure, -1,
+          "no end after " + std::to_string(kMaxRhsCallsPerFlight) + " evaluations of the equations of motion (at t = " + std::to_string(t_s) + " s)"};
+}
+}  // namespace
+
 PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& state, FlightRecord& record) {
-  Integration in{phase, ctx, roots_of(phase), 0};
+  if (record.rhs_evaluations >= kMaxRhsCallsPerFlight) return work_exhausted(state.t_s);
+  Integration in{phase, ctx, roots_of(phase), 0, kMaxRhsCallsPerFlight - record.rhs_evaluations};
   // SUNDIALS objects, freed in reverse order of creation: integrator, vectors, context.
   struct Context {
     SUNContext handle = nullptr;
@@ -346,6 +363,10 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
   std::vector<int> found(in.roots.size());
   while (true) {
     const int flag = ERKStepEvolve(mem.get(), far_future, vec.y, &t, ARK_ONE_STEP);
+    if (flag < 0 && in.rhs_calls > in.rhs_budget) {
+      stop = work_exhausted(t);
+      break;
+    }
     if (flag < 0) {
       stop = flag == ARK_RHSFUNC_FAIL ? PhaseStop{StopReason::non_finite, -1, "non-finite state"}
                                       : PhaseStop{StopReason::failure, -1, "integrator failure " + std::to_string(flag)};
