@@ -135,7 +135,7 @@ json row_of(const study::PlannedVariant& v, const fs::path& dir) {
   return row;
 }
 
-// Ranked (orbit reached first, then by price per flight), with each reusable row's expendable
+// Ranked (orbit reached and landed first, then orbit reached, then by price per flight), with each reusable row's expendable
 // counterpart: the variant with the same overrides but reuse.mode EXPENDABLE.
 json table_of(const std::vector<study::PlannedVariant>& variants, const fs::path& out) {
   std::vector<json> rows;
@@ -157,7 +157,12 @@ json table_of(const std::vector<study::PlannedVariant>& variants, const fs::path
         r["expendable_counterpart"] = c;
       }
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const json& a, const json& b) {
+  // A reusable design whose first stage does not come back has not done its mission, however cheap:
+  // the designs that reach the orbit and (when reusable) land come first, then those that only reach
+  // the orbit, each group by price.
+  const auto mission_met = [](const json& r) { return r["orbit_reached"] == true && (r["landed"].is_null() || r["landed"] == true); };
+  std::stable_sort(rows.begin(), rows.end(), [&](const json& a, const json& b) {
+    if (mission_met(a) != mission_met(b)) return mission_met(a);
     const bool oa = a["orbit_reached"] == true, ob = b["orbit_reached"] == true;
     if (oa != ob) return oa;
     const double pa = a["price_per_flight"].is_number() ? a["price_per_flight"].get<double>() : 1e300;
@@ -204,7 +209,7 @@ void write_tables(const json& rows, const std::string& study_file, const std::st
   std::ofstream(out / "study.json") << document.dump(2) << '\n';
   std::ofstream md(out / "study.md");
   md << "# Study: " << (name.empty() ? study_file : name) << "\n\nMoney in thousands of each variant's currency and year (`currency`, `year` in study.csv); "
-     << "ranked: orbit reached first, then by price per flight.\n\n"
+     << "ranked: the designs that reach the orbit and land (a reusable one) first, then those that only reach the orbit, each by price per flight.\n\n"
      << "| rank | variant | price per flight | price per kg | GTOW [kg] | orbit | landed | landing error [m] | vs expendable counterpart |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {

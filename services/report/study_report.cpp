@@ -13,7 +13,7 @@ void study_page(ReportBuilder& report) {
   auto& page = report.page();
   const auto& dir = report.dir();
   const auto study = read_json(dir / "study.json").value();
-  page.paragraph(fmt::format("The results folder of srlv study{}: one campaign per variant, ranked (orbit reached first, then by price per "
+  page.paragraph(fmt::format("The results folder of srlv study{}: one campaign per variant, ranked (orbit reached and landed first, then orbit reached, each by price per "
                              "flight). Each variant's name links to its own report. study.md is the text summary.",
                              study.contains("study") && study.at("study").is_string() ? " '" + study.at("study").get<std::string>() + "'" : ""));
   const auto variants = study.value("variants", nlohmann::json::array());
