@@ -164,6 +164,10 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
 
   std::vector<optim::Fitness> out(batch.size());
   last_.assign(batch.size(), {});
+  // The campaign gives up when it has had no evaluator for the whole evaluator wait, counted from
+  // the moment the last one went: a long batch on a loaded machine, in which a lease lapses for a
+  // moment, is not a campaign without evaluators.
+  auto alone_since = Clock::now();
   std::set<std::string> late;  // evaluators that missed this batch's deadline
   // A result is believed only from the participant bound to the evaluator id it names (sender 0:
   // unknown), for this campaign, its problem and this coordinator (the owner nonce).
@@ -248,7 +252,8 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
         assign(index);
       }
     }
-    if (live_.empty() && now - waiting_since > settings_.evaluator_wait)
+    if (!live_.empty()) alone_since = now;
+    if (live_.empty() && now - alone_since > settings_.evaluator_wait)
       throw std::runtime_error("every evaluator of campaign " + campaign_ + " is gone");
   }
   for (auto& [id, p] : live_)  // a batch answered in time: back to full capacity
