@@ -10,7 +10,7 @@ srlv_add_test(unit_propulsion SOURCES unit/propulsion_test.cpp DEPENDS srlv_prop
 srlv_add_test(unit_structures SOURCES unit/structures_test.cpp DEPENDS srlv_structures LABELS unit)
 srlv_add_test(unit_vehicle SOURCES unit/vehicle_test.cpp DEPENDS srlv_vehicle LABELS unit)
 srlv_add_test(unit_config SOURCES unit/config_test.cpp unit/config_ranges_test.cpp DEPENDS srlv_config LABELS unit)
-srlv_add_test(unit_model_factors SOURCES unit/model_factors_test.cpp DEPENDS srlv_config LABELS unit)
+srlv_add_test(unit_model_factors SOURCES unit/model_factors_test.cpp DEPENDS srlv_config srlv_validation LABELS unit)
 srlv_add_test(unit_uncertainty SOURCES unit/uncertainty_test.cpp DEPENDS srlv_uncertainty LABELS unit)
 srlv_add_test(unit_config_number SOURCES unit/config_number_test.cpp DEPENDS srlv_study LABELS unit)
 srlv_add_test(unit_cost SOURCES unit/cost_test.cpp unit/cost_model_test.cpp unit/cost_calibration_test.cpp DEPENDS srlv_cost LABELS unit)

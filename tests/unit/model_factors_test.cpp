@@ -9,6 +9,7 @@
 
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/constants.hpp"
+#include "srlv/validation/vehicle_cases.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 #include "support/reference.hpp"
 
@@ -19,16 +20,7 @@ using test::within_relative;
 
 // The Falcon 9 FT of thesis Table 4.1, reusable (RTLS) so that the reuse hardware is there too.
 VehicleDesign falcon9_rtls() {
-  StageDesign s1{.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 9, .chamber_pressure_Pa = 108e5,
-                 .exit_pressure_Pa = 0.852e5, .diameter_m = 3.66, .exit_diameter_m = 0.988, .burn_time_s = 172,
-                 .coast_time_s = 11, .mixture_ratio = 2.38};
-  StageDesign s2{.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 1, .chamber_pressure_Pa = 108e5,
-                 .exit_pressure_Pa = 0.04875e5, .diameter_m = 3.66, .exit_diameter_m = 2.97, .burn_time_s = 346,
-                 .mixture_ratio = 2.38};
-  VehicleDesign v{.stages = {s1, s2}, .payload_mass_kg = 5282, .reuse = {}};
-  v.reuse.mode = ReuseMode::rtls;
-  v.reuse.reserved_propellant_fraction = default_reserved_propellant_fraction(ReuseMode::rtls);
-  return v;
+  return validation::falcon9_ft(5282, ReuseMode::rtls, default_reserved_propellant_fraction(ReuseMode::rtls));
 }
 
 constexpr double kSeaLevelPressure_Pa = 101325.0;  // US Standard Atmosphere 1976, sea level
