@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "bus.hpp"
+#include "service_arguments.hpp"
 #include "campaign.hpp"
 #include "srlv/config/document.hpp"
 #include "srlv/core/error.hpp"
@@ -29,21 +30,13 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "Directory for the results");
   app.add_option("--resume", resume_dir, "Continue the campaign checkpointed in DIR");
   app.add_option("--campaign", o.campaign, "Campaign id: the evaluators' --campaign")->required();
-  app.add_option("--domain", o.domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
+  srlv::wire::add_domain_option(app, o.domain);
   app.add_option("--seed", o.seed, "Random seed");
   app.add_option("--generations", o.generations, "Generations");
   app.add_flag("--quiet", quiet, "No progress line");
   std::string security;
-  app.add_option("--security", security, "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed");
-  try {
-    app.parse(argc, argv);
-    if (!security.empty()) srlv::wire::use_security(security);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input (exit 2), as in srlv
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  }
+  srlv::wire::add_security_option(app, security);
+  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "error")) return *status;
   if (!resume_dir.empty()) {
     o.out_dir = resume_dir;
     o.resume = true;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bus.hpp"
+#include "service_arguments.hpp"
 #include "montecarlo.hpp"
 #include "srlv/config/document.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
@@ -225,19 +226,11 @@ int main(int argc, char** argv) {
   CLI::App app{"srlv-evaluator: evaluates a campaign's candidates over Cyclone DDS"};
   Options o;
   app.add_option("--campaign", o.campaigns, "Campaign id (its partition); repeat to serve several")->required();
-  app.add_option("--domain", o.domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
+  srlv::wire::add_domain_option(app, o.domain);
   app.add_option("--threads", o.threads, "Evaluating threads (1 to 1024)")->check(CLI::Range(1u, 1024u));
   std::string security;
-  app.add_option("--security", security, "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed");
-  try {
-    app.parse(argc, argv);
-    if (!security.empty()) srlv::wire::use_security(security);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "srlv-evaluator: " << e.what() << '\n';
-    return 2;
-  }
+  srlv::wire::add_security_option(app, security);
+  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-evaluator")) return *status;
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   try {

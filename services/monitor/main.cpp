@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "bus.hpp"
+#include "service_arguments.hpp"
 
 namespace {
 
@@ -77,21 +78,13 @@ int main(int argc, char** argv) {
   int domain = 0;
   bool once = false, json = false;
   double interval_s = 1.0;
-  app.add_option("--domain", domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
+  srlv::wire::add_domain_option(app, domain);
   app.add_flag("--once", once, "Print one snapshot and exit");
   app.add_flag("--json", json, "With --once: the snapshot as JSON");
   app.add_option("--interval", interval_s, "Seconds between refreshes (0.1 to 3600)")->check(CLI::Range(0.1, 3600.0));
   std::string security;
-  app.add_option("--security", security, "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed");
-  try {
-    app.parse(argc, argv);
-    if (!security.empty()) srlv::wire::use_security(security);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "srlv-monitor: " << e.what() << '\n';
-    return 2;
-  }
+  srlv::wire::add_security_option(app, security);
+  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-monitor")) return *status;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
