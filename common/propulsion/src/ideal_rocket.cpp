@@ -26,6 +26,8 @@ EnginePerformance ideal_rocket(const ChamberState& chamber, const NozzleDesign& 
   EnginePerformance e;
   e.correction = correction;
   e.exit_pressure_Pa = nozzle.exit_pressure_Pa;
+  e.chamber_pressure_Pa = nozzle.chamber_pressure_Pa;
+  e.gamma = g;
   e.expansion_ratio = expansion_ratio(g, pressure_ratio);                               // Eq. 3.5
   e.exit_area_m2 = kPi * nozzle.exit_diameter_m * nozzle.exit_diameter_m / 4.0;
   e.throat_area_m2 = e.exit_area_m2 / e.expansion_ratio;

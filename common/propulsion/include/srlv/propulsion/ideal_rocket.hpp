@@ -40,6 +40,8 @@ struct EnginePerformance {
   double throat_diameter_m = 0;
   double exit_area_m2 = 0;
   double exit_pressure_Pa = 0;
+  double chamber_pressure_Pa = 0;          // at full thrust
+  double gamma = 0;                        // the chamber gas's ratio of specific heats (CEA), for the flow inside the nozzle
   double mass_flow_kgps = 0;
   double characteristic_velocity_mps = 0;  // c*
   double thrust_coefficient = 0;           // C_F (momentum part, without the pressure term)
@@ -48,7 +50,8 @@ struct EnginePerformance {
   double thrust_vac_N = 0;
   double isp_vac_s = 0;
 
-  // Thrust and specific impulse against an ambient pressure (Eq. 3.10).
+  // Thrust and specific impulse against an ambient pressure (Eq. 3.10), the ideal nozzle flowing
+  // full at any ambient pressure; with flow separation: thrust_at_ambient (nozzle_separation.hpp).
   double thrust_N(double ambient_pressure_Pa) const;
   double isp_s(double ambient_pressure_Pa) const;
 };
