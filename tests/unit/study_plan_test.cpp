@@ -1,5 +1,6 @@
 // Study files (common/study/study.hpp): overrides by path on a config, the matrix's variants, and the
 // errors that name the study file, the line and the override path.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "srlv/study/study.hpp"
@@ -106,6 +107,52 @@ TEST(StudyPlan, BadOverridesNameTheFileLineAndPath) {
   EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\" set { path: \"mission.payload_mass_kg.x\" value: \"2\" } }"),
             "s.pbtxt:2: mission.payload_mass_kg.x: 'payload_mass_kg' is a value, not a message: nothing inside it");
   EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v/w\" }"), "s.pbtxt:2: name: 'v/w' cannot name a results folder (letters, digits, '-', '_', '.')");
+}
+
+// An override goes through the config's range table (common/config/src/ranges.cpp), as the same value
+// in a config file would: the bounds asserted are the table's own (Stage.engines [1, 64],
+// Mission.payload_mass_kg [0.001, 1e6], Parameter values within the holder's range, NaN and inf
+// refused everywhere), each error at the override's line with the field's path.
+TEST(StudyPlan, OverridesOutOfTheConfigRangesNameTheFileLineAndField) {
+  const auto error = [](const std::string& text) {
+    try {
+      plan(text);
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto variant = [](const std::string& set) { return "base: \"b\"\nvariant { name: \"v\"\n  " + set + " }\n"; };
+  EXPECT_EQ(error(variant(R"(set { path: "stage[0].engines" value: "65" })")),
+            "s.pbtxt:3: stage[0].engines: 65 is out of range: must be in [1, 64] (engines of a stage (Electron: 9))");
+  EXPECT_EQ(error(variant(R"(set { path: "stage[0].engines" value: "64" })")), "no error");  // the bound itself
+  EXPECT_EQ(error(variant(R"(set { path: "stage[0].engines" value: "0" })")),
+            "s.pbtxt:3: stage[0].engines: 0 is out of range: must be in [1, 64] (engines of a stage (Electron: 9))");
+  for (const char* not_finite : {"nan", "inf", "-inf", "1e999"})
+    EXPECT_NE(error(variant(fmt::format(R"(set {{ path: "mission.payload_mass_kg" value: "{}" }})", not_finite))).find("s.pbtxt:3: mission.payload_mass_kg: "),
+              std::string::npos)
+        << not_finite;
+  // A design parameter, as a bare number or its text, by its holder's range.
+  EXPECT_NE(error(variant(R"(set { path: "stage[0].chamber_pressure_bar" value: "nan" })")).find("s.pbtxt:3: stage[0].chamber_pressure_bar: nan is out of range"),
+            std::string::npos);
+  EXPECT_NE(error(variant(R"(set { path: "stage[0].burn_time_s" value: "min: 10 max: 1e300" })")).find("s.pbtxt:3: stage[0].burn_time_s: max 1e+300 is out of range"),
+            std::string::npos);
+  // A message given as text: the field inside it.
+  EXPECT_NE(error(variant(R"(set { path: "mission.target_orbit" value: "altitude_m: -5" })")).find("s.pbtxt:3: mission.target_orbit.altitude_m: -5 is out of range"),
+            std::string::npos);
+  // The study's common overrides and the axes' levels, each at its own line.
+  EXPECT_NE(error("base: \"b\"\n\nset { path: \"cost.learning_factor\" value: \"1.5\" }\n").find("s.pbtxt:3: cost.learning_factor: 1.5 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error("base: \"b\"\naxis { name: \"a\"\n level { name: \"x\" }\n level { name: \"y\" set { path: \"reuse.min_throttle\" value: \"-0.1\" } } }\n")
+                .find("s.pbtxt:4: reuse.min_throttle: -0.1 is out of range"),
+            std::string::npos);
+  // An inline base is held to the same table, at the line of its field.
+  try {
+    study::plan_study("base_config {\n  mission { payload_mass_kg: 500 }\n  stage { engines: 99 }\n}\n", "s.pbtxt", nullptr);
+    ADD_FAILURE() << "an inline base with 99 engines was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "s.pbtxt:3: base_config.stage[0].engines: 99 is out of range: must be in [1, 64] (engines of a stage (Electron: 9))");
+  }
 }
 
 }  // namespace

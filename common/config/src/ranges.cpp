@@ -247,9 +247,10 @@ std::string range_text(const FieldRange& r) {
   return fmt::format("{}{}, {}{}", r.min_open ? '(' : '[', bound(r.min), bound(r.max), r.max_open ? ')' : ']');
 }
 
-// `holder_range`: the range that applies to the numeric fields of `m` when m is a Parameter (its
-// holder's), else nullptr (each field its own).
-void check_message(const Document& doc, const Message& m, FieldPath& path, const FieldRange* holder_range) {
+// The first numeric field of `m` (its path appended to `path`) out of its range. `holder_range`: the
+// range that applies to the numeric fields of `m` when m is a Parameter (its holder's), else nullptr
+// (each field its own).
+std::optional<RangeViolation> first_violation(const Message& m, FieldPath& path, const FieldRange* holder_range) {
   const Reflection& r = *m.GetReflection();
   std::vector<const FieldDescriptor*> fields;
   r.ListFields(m, &fields);
@@ -257,26 +258,30 @@ void check_message(const Document& doc, const Message& m, FieldPath& path, const
     const int count = f->is_repeated() ? r.FieldSize(m, f) : 1;
     for (int i = 0; i < count; ++i) {
       const int index = f->is_repeated() ? i : -1;
-      path.push_back({f->name(), index});
       if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+        path.push_back({f->name(), index});
         const Message& child = f->is_repeated() ? r.GetRepeatedMessage(m, f, i) : r.GetMessage(m, f);
         const bool parameter = f->message_type()->name() == "Parameter";
-        check_message(doc, child, path, parameter ? find_range(*f) : nullptr);
+        if (auto v = first_violation(child, path, parameter ? find_range(*f) : nullptr)) return v;
+        path.pop_back();
       } else if (is_numeric(*f)) {
         const FieldRange* range = holder_range ? holder_range : find_range(*f);
         const Number n = number_of(m, *f, index);
         // A Parameter is named by its holder ("stage[1].burn_time_s"), as the readers and the design
         // space name it; a bound says which one.
         const std::string what = holder_range && f->name() != "value" ? f->name() + " " + n.text : n.text;
-        if (holder_range) path.pop_back();
-        if (range && !in_range(*range, n.value))
-          doc.fail(path, fmt::format("{} is out of range: must be in {} ({})", what, range_text(*range), range->why));
-        if (!range && !std::isfinite(n.value)) doc.fail(path, fmt::format("{} is not a finite number", what));
-        if (holder_range) path.push_back({f->name(), index});
+        std::string why;
+        if (range && !in_range(*range, n.value)) why = fmt::format("{} is out of range: must be in {} ({})", what, range_text(*range), range->why);
+        if (!range && !std::isfinite(n.value)) why = fmt::format("{} is not a finite number", what);
+        if (!why.empty()) {
+          FieldPath at = path;
+          if (!holder_range) at.push_back({f->name(), index});
+          return RangeViolation{std::move(at), std::move(why)};
+        }
       }
-      path.pop_back();
     }
   }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -293,9 +298,13 @@ const FieldRange* find_range(const FieldDescriptor& field) {
   return found == std::end(kRanges) ? nullptr : found;
 }
 
-void check_ranges(const Document& doc) {
+std::optional<RangeViolation> first_out_of_range(const Message& config) {
   FieldPath path;
-  check_message(doc, doc.config(), path, nullptr);
+  return first_violation(config, path, nullptr);
+}
+
+void check_ranges(const Document& doc) {
+  if (const auto v = first_out_of_range(doc.config())) doc.fail(v->path, v->message);
 }
 
 }  // namespace srlv::config

@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "srlv/config/ranges.hpp"
 #include "srlv/study.pb.h"
 
 namespace srlv::study {
@@ -160,6 +161,35 @@ int line_of(const pb::TextFormat::ParseInfoTree* tree, const pb::FieldDescriptor
   return location.line + 1;
 }
 
+// A config path in the override syntax, indices from 0 ("stage[0].engines"; config::to_string
+// counts from 1, as people do in a config file).
+std::string override_path(const config::FieldPath& path) {
+  std::string out;
+  for (const auto& step : path) {
+    if (!out.empty()) out.push_back('.');
+    out.append(step.field);
+    if (step.index >= 0) out += fmt::format("[{}]", step.index);
+  }
+  return out;
+}
+
+// The line of the field at `path` inside the message at `tree` (of type `d`), or of its closest
+// enclosing field that the text sets; `fallback` when none is.
+int line_in(const pb::TextFormat::ParseInfoTree* tree, const pb::Descriptor* d, const config::FieldPath& path, int fallback) {
+  int line = fallback;
+  for (const auto& step : path) {
+    const auto* f = tree && d ? d->FindFieldByName(std::string(step.field)) : nullptr;
+    if (!f) break;
+    const auto location = tree->GetLocation(f, step.index);
+    if (location.line < 0) break;
+    line = location.line + 1;
+    if (f->cpp_type() != pb::FieldDescriptor::CPPTYPE_MESSAGE) break;
+    tree = tree->GetTreeForNested(f, step.index);
+    d = f->message_type();
+  }
+  return line;
+}
+
 bool valid_name(const std::string& name) {
   if (name.empty() || name == "." || name == "..") return false;
   for (char ch : name)
@@ -293,6 +323,11 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
   } else {
     pb::TextFormat::PrintToString(study.base_config(), &plan.base_text);
     base = config::Document::from_config(study.base_config(), study_file);
+    if (const auto out = config::first_out_of_range(base->config())) {
+      const auto* field = sd->FindFieldByName("base_config");
+      bad(study_file, line_in(tree.GetTreeForNested(field, -1), config::Config::descriptor(), out->path, line_of(&tree, field, -1)),
+          "base_config." + override_path(out->path), out->message);
+    }
   }
   if (study.has_generations()) {
     if (study.generations() < 1) bad(study_file, line_of(&tree, sd->FindFieldByName("generations"), -1), "generations", "must be at least 1");
@@ -327,6 +362,9 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
           if (!o.has_value() && !o.remove()) bad(study_file, at, o.path(), "an override has a value (or remove: true)");
           if (is_mode(o.path())) clear_mode_defaults(v.config);
           apply_override(v.config, o.path(), o.value(), o.remove(), study_file, at);
+          // The range table of a config file (common/config/src/ranges.cpp) holds for a variant too:
+          // the base is in range, so a field out of it now is this override's doing.
+          if (const auto out = config::first_out_of_range(v.config)) bad(study_file, at, override_path(out->path), out->message);
           v.overrides.emplace_back(o.path(), o.remove() ? std::string("(removed)") : o.value());
         }
     return v;

@@ -8,12 +8,14 @@
 
 #include <google/protobuf/descriptor.h>
 
+#include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
-namespace srlv::config {
+#include "srlv/config/document.hpp"
 
-class Document;
+namespace srlv::config {
 
 struct FieldRange {
   std::string_view field;  // "Message.field" of idl/srlv/config.proto (package left out)
@@ -30,8 +32,17 @@ std::span<const FieldRange> field_ranges();
 // The range of a field of config.proto, or nullptr.
 const FieldRange* find_range(const google::protobuf::FieldDescriptor& field);
 
+// The first numeric field a config (or any message of config.proto) sets, in any message, repeated
+// or nested, that is out of its range: its path (a Parameter's value or bound by its holder,
+// "stage[0].burn_time_s") and why ("5 is out of range: must be in [1, 64] (engines of a stage)").
+struct RangeViolation {
+  FieldPath path;
+  std::string message;
+};
+std::optional<RangeViolation> first_out_of_range(const google::protobuf::Message& config);
+
 // Throws ConfigError (file, line and path of the first field out of its range) for any numeric field
-// the document sets, in any message, repeated or nested.
+// the document sets.
 void check_ranges(const Document& doc);
 
 }  // namespace srlv::config
