@@ -16,8 +16,8 @@ problem::Evaluation to_evaluation(const SampleOutcome& o) {
                                                                                           : problem::FitnessCase::orbit_not_reached;
   e.price_per_flight = o.built ? o.price_per_flight : 0.0;
   e.gtow_kg = o.built ? o.gtow_kg : 0.0;
-  e.fitness = {{e.price_per_flight}, !o.landed ? 0.0 : *o.landed ? 1.0 : 2.0};
-  e.landed = o.landed.value_or(false);
+  e.fitness = {{e.price_per_flight}, 0.0};
+  e.landed = o.landed;
   return e;
 }
 
@@ -28,7 +28,7 @@ SampleOutcome from_evaluation(const problem::Evaluation& e) {
   o.price_per_flight = e.price_per_flight;
   o.gtow_kg = e.gtow_kg;
   o.orbit_reached = e.fitness_case == problem::FitnessCase::orbit_reached;
-  if (e.fitness.violation != 0) o.landed = e.fitness.violation == 1;
+  o.landed = e.landed;
   return o;
 }
 

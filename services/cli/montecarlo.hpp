@@ -37,7 +37,7 @@ struct MonteCarloReport {
 // Over the evaluator pool (srlv-evaluator serves a problem whose `sensitivity { sample_vector: true }`
 // with MonteCarloPlan::evaluate), a sample's outcome travels in the launcher result's fields: the
 // case (1 not built, 3 built without the orbit, 4 the orbit reached), price and GTOW (0 when not
-// built), and the landing in the violation (0 none: expendable or not built, 1 landed, 2 not).
+// built), and the landing in its own field (unset: expendable or not built).
 problem::Evaluation to_evaluation(const SampleOutcome& outcome);
 SampleOutcome from_evaluation(const problem::Evaluation& evaluation);
 bool is_sample_problem(const config::Config& config);

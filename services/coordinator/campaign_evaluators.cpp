@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 #include <thread>
 
@@ -47,17 +48,28 @@ void DdsCampaignEvaluator::check_ownership(bool claiming) {
 }
 
 namespace {
-constexpr std::uint64_t kProbeEvery = 4;                             // batches between probes of a tripped evaluator
-constexpr auto kMatchWait = std::chrono::milliseconds(2000);         // how long a new evaluator's reader may take to match
-constexpr auto kClaimWindow = std::chrono::milliseconds(1500);       // how long another owner's Problem may take to arrive
+constexpr std::uint64_t kProbeEvery = 4;                        // batches between probes of a tripped evaluator
+constexpr auto kMatchWait = std::chrono::milliseconds(2000);    // how long a new evaluator's reader may take to match
+constexpr auto kClaimWindow = std::chrono::milliseconds(1500);  // how long another owner's Problem may take to arrive
+// Chunks: several candidates per sample, so that the cost of a sample (tens of microseconds each
+// way on loopback, notes/dds.md) stays small against the work it carries, and a few chunks in flight
+// per evaluator thread, so that a thread that finishes finds its next chunk waiting.
+constexpr std::uint32_t kChunksPerThread = 2;
+constexpr double kChunkWork_s = 0.002;          // a chunk carries at least this much work, by the evaluations' mean time
+constexpr std::size_t kMaxChunk = 512;          // candidates per chunk at most
+constexpr std::size_t kMaxEvaluators = 1024;    // evaluator ids followed at once (a flood of statuses is not)
 }  // namespace
 
 void DdsCampaignEvaluator::update_evaluators() {
   bus_.take_statuses([&](wire::StatusMessage&& s) {
     const auto it = live_.find(s.evaluator);
     const bool bound_elsewhere = it != live_.end() && s.sender != it->second.sender;
+    const auto forget = [&] {
+      live_.erase(it);
+      bus_.forget_evaluator(s.evaluator);
+    };
     if (!s.alive) {
-      if (it != live_.end() && (s.sender == 0 || !bound_elsewhere)) live_.erase(it);  // gone (0: its writer is no longer matched)
+      if (it != live_.end() && (s.sender == 0 || !bound_elsewhere)) forget();  // gone (0: its writer is no longer matched)
       return;
     }
     if (s.sender == 0) return;
@@ -67,36 +79,27 @@ void DdsCampaignEvaluator::update_evaluators() {
       return;
     }
     if (s.campaign != campaign_ || s.model_version != wire::model_version()) {
-      if (it != live_.end()) live_.erase(it);
+      if (it != live_.end()) forget();
       return;
     }
     const std::uint32_t capacity = std::clamp<std::uint32_t>(s.capacity, 1, kMaxEvaluatorCapacity);
-    if (it == live_.end()) {
-      Peer p;
-      p.sender = s.sender;
-      p.capacity = p.weight = capacity;
-      p.joined = Clock::now();
-      live_.emplace(s.evaluator, p);
-    } else {
+    if (it != live_.end()) {
       it->second.capacity = capacity;
       it->second.weight = std::min(it->second.weight, capacity);
+      return;
     }
+    if (!wire::addressable_evaluator_id(s.evaluator) || live_.size() >= kMaxEvaluators) {
+      if (++foreign_statuses_ <= 5)
+        spdlog::warn("campaign {}: ignored evaluator '{}': {}", campaign_, s.evaluator,
+                     live_.size() >= kMaxEvaluators ? fmt::format("already {} evaluators", kMaxEvaluators) : "not an id of a partition");
+      return;
+    }
+    Peer p;
+    p.sender = s.sender;
+    p.capacity = p.weight = capacity;
+    p.joined = Clock::now();
+    live_.emplace(s.evaluator, p);
   });
-}
-
-const std::string* DdsCampaignEvaluator::pick() {
-  bool any_healthy = false;
-  for (const auto& [id, p] : live_) any_healthy = any_healthy || !p.tripped();
-  std::uint64_t total = 0;
-  const auto weight = [&](const Peer& p) -> std::uint64_t { return any_healthy ? p.weight : p.capacity; };
-  for (const auto& [id, p] : live_) total += weight(p);
-  if (total == 0) return nullptr;
-  std::uint64_t slot = next_++ % total;
-  for (const auto& [id, p] : live_) {
-    if (slot < weight(p)) return &id;
-    slot -= weight(p);
-  }
-  return nullptr;
 }
 
 std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim::Vector> batch) {
@@ -114,144 +117,206 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     if (Clock::now() - waiting_since > settings_.evaluator_wait) throw std::runtime_error("no evaluator joined the campaign " + campaign_);
     bus_.wait(100);
   }
-  // Assignments are volatile: let discovery match a new evaluator's reader before writing (a peer
-  // that announces itself and never matches holds this up once, by kMatchWait).
-  const auto newest_join = [&] {
-    Clock::time_point t{};
-    for (const auto& [id, p] : live_) t = std::max(t, p.joined);
-    return t;
-  };
-  while (bus_.matched_assignment_readers() < live_.size() && Clock::now() - newest_join() < kMatchWait) {
-    bus_.wait(20);
-    update_evaluators();
-  }
-  struct Assignee {
-    std::string id;
+
+  // Every candidate waits in `queue` until a chunk takes it; a chunk that is answered, or given up
+  // (its evaluator gone, tripped or past the deadline: its candidates queued again), is closed. A
+  // closed chunk's late answer still counts for the candidates not yet done.
+  struct Chunk {
+    std::string evaluator;
     wire::Sender sender = 0;
-  };
-  struct Outstanding {
-    Assignee primary;                 // the one whose deadline counts (empty: not sent, due at once)
-    std::vector<Assignee> assigned;   // every evaluator given this candidate (a result from any counts)
+    std::vector<std::uint32_t> indices;  // ascending
     Clock::time_point sent;
-    int errors = 0;
+    bool open = true;
+    bool probe = false;  // a tripped evaluator's test: its candidate is also held by a healthy one
   };
-  std::map<std::uint32_t, Outstanding> outstanding;
+  const std::size_t n = batch.size();
+  std::vector<Chunk> chunks;
+  std::deque<std::uint32_t> queue;
+  for (std::uint32_t i = 0; i < n; ++i) queue.push_back(i);
+  std::vector<char> done(n, 0);
+  std::vector<int> errors(n, 0);
+  std::size_t left = n;
+  std::vector<optim::Fitness> out(n);
+  last_.assign(n, {});
+  for (auto& [id, p] : live_) p.in_flight = 0;
+  std::set<std::string> late;  // evaluators that missed this batch's deadline
   const std::uint64_t hash = problem_hash();
-  const auto send_to = [&](std::uint32_t index, const std::string& evaluator) {
-    wire::AssignmentMessage m{campaign_, batch_, index, evaluator, batch[index]};
-    m.problem_hash = hash;
-    return bus_.publish(m);
+
+  const auto any_healthy = [&] {
+    return std::any_of(live_.begin(), live_.end(), [](const auto& entry) { return !entry.second.tripped(); });
   };
-  const auto assign = [&](std::uint32_t index) {
-    auto& o = outstanding[index];
-    o.primary = {};
-    o.sent = Clock::now();
-    const std::string* evaluator = pick();
-    // Not sent (no evaluator, or the writer was blocked): no evaluator holds it, so the loop below sends it again.
-    if (!evaluator || !send_to(index, *evaluator)) return;
-    o.primary = {*evaluator, live_.at(*evaluator).sender};
-    o.assigned.push_back(o.primary);
+  // When every live evaluator is tripped, they all get work again (by capacity).
+  const auto threads_of = [&](const Peer& p, bool healthy_exist) { return healthy_exist ? p.weight : p.capacity; };
+  const auto chunk_size = [&](bool healthy_exist) {
+    std::size_t threads = 0;
+    for (const auto& [id, p] : live_) threads += threads_of(p, healthy_exist);
+    const std::size_t fair = (n + kChunksPerThread * std::max<std::size_t>(1, threads) - 1) / (kChunksPerThread * std::max<std::size_t>(1, threads));
+    const std::size_t by_time = mean_evaluation_s_ > 0 ? static_cast<std::size_t>(std::ceil(kChunkWork_s / mean_evaluation_s_)) : 1;
+    return std::clamp<std::size_t>(std::min(fair, by_time), 1, kMaxChunk);
   };
-  for (std::uint32_t i = 0; i < batch.size(); ++i) assign(i);
+  const auto send = [&](const std::string& id, Peer& p, std::vector<std::uint32_t> indices, bool probe) {
+    std::sort(indices.begin(), indices.end());
+    wire::AssignmentMessage m{campaign_, id, batch_, static_cast<std::uint32_t>(chunks.size()), {}, hash};
+    m.candidates.reserve(indices.size());
+    for (auto i : indices) m.candidates.push_back({i, batch[i]});
+    if (!bus_.publish(m)) return false;  // the writer stayed blocked: tried again later
+    chunks.push_back({id, p.sender, std::move(indices), Clock::now(), true, probe});
+    if (!probe) ++p.in_flight;
+    return true;
+  };
+  // Chunks to every evaluator with room, one each in turn, while candidates wait.
+  const auto dispatch = [&] {
+    const bool healthy_exist = any_healthy();
+    const std::size_t size = chunk_size(healthy_exist);
+    for (bool sent = true; sent && !queue.empty();) {
+      sent = false;
+      for (auto& [id, p] : live_) {
+        while (!queue.empty() && done[queue.front()]) queue.pop_front();
+        if (queue.empty()) break;
+        if (p.in_flight >= kChunksPerThread * threads_of(p, healthy_exist)) continue;
+        // Assignments are volatile: a new evaluator's reader must have matched first (one that
+        // announces itself and never matches holds its share up once, by kMatchWait).
+        if (!p.matched) p.matched = bus_.assignment_reader_matched(id) || Clock::now() - p.joined > kMatchWait;
+        if (!p.matched) continue;
+        std::vector<std::uint32_t> indices;
+        while (!queue.empty() && indices.size() < size) {
+          if (!done[queue.front()]) indices.push_back(queue.front());
+          queue.pop_front();
+        }
+        const auto taken = indices;
+        if (send(id, p, std::move(indices), false)) {
+          sent = true;
+        } else {
+          queue.insert(queue.begin(), taken.begin(), taken.end());
+        }
+      }
+    }
+  };
+  // Closes a chunk; its candidates not done wait again.
+  const auto give_up = [&](Chunk& c) {
+    c.open = false;
+    if (const auto peer = live_.find(c.evaluator); peer != live_.end() && peer->second.sender == c.sender && !c.probe && peer->second.in_flight > 0)
+      --peer->second.in_flight;
+    if (c.probe) return;
+    for (auto i : c.indices)
+      if (!done[i]) {
+        queue.push_front(i);
+        ++reassigned_;
+      }
+  };
+  const auto trip = [&](const std::string& id, Peer& p, Clock::time_point now) {
+    p.weight = 0;
+    p.tripped_batch = batch_;
+    p.tripped_at = now;
+    ++trips_;
+    late.insert(id);
+    spdlog::warn("campaign {}: evaluator {} missed the {} ms deadline: its candidates go elsewhere, it gets no work until it answers a probe",
+                 campaign_, id, settings_.result_deadline.count());
+    for (auto& c : chunks)  // a ghost costs one deadline, not one per chunk
+      if (c.open && c.evaluator == id && c.sender == p.sender) give_up(c);
+  };
+  // A result is believed only from the participant the chunk was sent to (sender 0: unknown), for
+  // this campaign, its problem and this coordinator (the owner nonce).
+  const auto authentic = [&](const wire::ResultMessage& r, const Chunk& c) {
+    return r.sender != 0 && r.sender == c.sender && r.evaluator == c.evaluator && r.campaign == campaign_ && r.problem_hash == hash &&
+           r.owner == bus_.nonce();
+  };
+  const auto on_result = [&](wire::ResultMessage&& r) {
+    if (r.campaign != campaign_ || r.batch != batch_ || r.chunk >= chunks.size()) {
+      ++dropped_;  // late (an earlier batch) or stray
+      if (dropped_ <= 20) spdlog::warn("campaign {}: dropped a result for batch {} chunk {} from {} (late or stray)", campaign_, r.batch, r.chunk, r.evaluator);
+      return;
+    }
+    Chunk& c = chunks[r.chunk];
+    if (!authentic(r, c)) {
+      ++rejected_;  // forged (not from the participant the chunk was sent to), of another problem or coordinator
+      if (rejected_ <= 20)
+        spdlog::warn("campaign {}: rejected a result for chunk {} of batch {} claiming evaluator {}: {}", campaign_, r.chunk, r.batch, r.evaluator,
+                     r.problem_hash != hash    ? "another problem hash"
+                     : r.owner != bus_.nonce() ? "an assignment of another coordinator"
+                                               : "not from the participant it was sent to");
+      return;
+    }
+    auto peer = live_.find(r.evaluator);
+    // A tripped evaluator that answers (a probe, or a late answer) gets half its capacity again, then
+    // all of it after a batch in time.
+    if (peer != live_.end() && peer->second.sender == c.sender && peer->second.tripped()) {
+      peer->second.weight = std::max(1u, peer->second.capacity / 2);
+      peer->second.recovered_batch = batch_;
+      spdlog::info("campaign {}: evaluator {} answered again: it gets work again", campaign_, r.evaluator);
+    }
+    if (c.open) {
+      c.open = false;
+      if (peer != live_.end() && peer->second.sender == c.sender && !c.probe && peer->second.in_flight > 0) --peer->second.in_flight;
+    }
+    std::vector<char> answered(c.indices.size(), 0);
+    for (auto& o : r.outcomes) {
+      const auto at = std::lower_bound(c.indices.begin(), c.indices.end(), o.index);
+      if (at == c.indices.end() || *at != o.index) {
+        ++rejected_;  // a candidate that was not sent in this chunk
+        continue;
+      }
+      answered[static_cast<std::size_t>(at - c.indices.begin())] = 1;
+      if (done[o.index]) {
+        ++dropped_;  // answered already (by another chunk, or a duplicate)
+        continue;
+      }
+      bool finite = o.objectives.size() == expected_objectives_ && std::isfinite(o.violation);  // the wrong size is malformed
+      for (double v : o.objectives) finite = finite && std::isfinite(v);
+      if (!o.error.empty() || !finite) {
+        ++dropped_;  // failed or malformed: sent again, elsewhere if possible, three times at most
+        spdlog::warn("campaign {}: candidate {} of batch {} came back {} from {}: sent again", campaign_, o.index, batch_,
+                     o.error.empty() ? "malformed" : "failed (" + o.error + ")", r.evaluator);
+        if (++errors[o.index] >= 3)
+          throw std::runtime_error(fmt::format("candidate {} of batch {} failed three times: {}", o.index, batch_,
+                                               o.error.empty() ? "a non-finite fitness" : o.error));
+        if (!c.probe) queue.push_front(o.index);
+        continue;
+      }
+      out[o.index] = {o.objectives, o.violation};
+      auto& e = last_[o.index];
+      e.fitness = out[o.index];
+      e.fitness_case = static_cast<problem::FitnessCase>(o.fitness_case);
+      e.price_per_flight = o.price_per_flight;
+      e.gtow_kg = o.gtow_kg;
+      if (o.landing != wire::Landing::not_flown) e.landed = o.landing == wire::Landing::landed;
+      done[o.index] = 1;
+      --left;
+      if (std::isfinite(o.seconds) && o.seconds >= 0)
+        mean_evaluation_s_ = mean_evaluation_s_ > 0 ? 0.9 * mean_evaluation_s_ + 0.1 * o.seconds : std::max(o.seconds, 1e-9);
+    }
+    for (std::size_t k = 0; k < c.indices.size(); ++k)  // left out of the answer: wait again
+      if (!answered[k] && !done[c.indices[k]] && !c.probe) queue.push_front(c.indices[k]);
+  };
+
+  dispatch();
   // Probes: one candidate, held by a healthy evaluator as well, for each tripped evaluator due one.
   for (auto& [id, p] : live_) {
-    if (!p.tripped() || (batch_ - p.tripped_batch) % kProbeEvery != 0 || batch.empty()) continue;
-    const auto index = static_cast<std::uint32_t>(batch_ % batch.size());
-    auto& o = outstanding[index];
-    if (o.primary.id.empty() || o.primary.id == id || !send_to(index, id)) continue;
-    o.assigned.push_back({id, p.sender});
+    if (!p.tripped() || (batch_ - p.tripped_batch) % kProbeEvery != 0 || n == 0 || !any_healthy()) continue;
+    send(id, p, {static_cast<std::uint32_t>(batch_ % n)}, true);
   }
-
-  std::vector<optim::Fitness> out(batch.size());
-  last_.assign(batch.size(), {});
   // The campaign gives up when it has had no evaluator for the whole evaluator wait, counted from
   // the moment the last one went: a long batch on a loaded machine, in which a lease lapses for a
   // moment, is not a campaign without evaluators.
   auto alone_since = Clock::now();
-  std::set<std::string> late;  // evaluators that missed this batch's deadline
-  // A result is believed only from the participant bound to the evaluator id it names (sender 0:
-  // unknown), for this campaign, its problem and this coordinator (the owner nonce).
-  const auto authentic = [&](const wire::ResultMessage& r, wire::Sender bound) {
-    return r.sender != 0 && r.sender == bound && r.campaign == campaign_ && r.problem_hash == hash && r.owner == bus_.nonce();
-  };
-  while (!outstanding.empty()) {
-    bus_.wait(100);
-    bus_.take_results([&](wire::ResultMessage&& r) {
-      // A tripped evaluator that answers (a probe, or a late answer; a duplicate counts too) gets half
-      // its capacity again, then all of it after a batch in time.
-      if (auto peer = live_.find(r.evaluator); peer != live_.end() && peer->second.tripped() && authentic(r, peer->second.sender)) {
-        peer->second.weight = std::max(1u, peer->second.capacity / 2);
-        peer->second.recovered_batch = batch_;
-        spdlog::info("campaign {}: evaluator {} answered again: it gets work again", campaign_, r.evaluator);
-      }
-      const auto it = outstanding.find(r.index);
-      if (r.campaign != campaign_ || r.batch != batch_ || it == outstanding.end() || r.index >= batch.size()) {
-        ++dropped_;  // duplicate, late or stray
-        if (dropped_ <= 20) spdlog::warn("campaign {}: dropped a result for batch {} index {} from {} (duplicate, late or stray)", campaign_, r.batch, r.index, r.evaluator);
-        return;
-      }
-      const auto& assigned = it->second.assigned;
-      const bool from_assignee = std::any_of(assigned.begin(), assigned.end(), [&](const Assignee& a) {
-        return a.id == r.evaluator && authentic(r, a.sender);
-      });
-      if (!from_assignee) {
-        ++rejected_;  // forged (not from the participant the candidate was assigned to), of another problem or coordinator
-        if (rejected_ <= 20)
-          spdlog::warn("campaign {}: rejected a result for candidate {} of batch {} claiming evaluator {}: {}", campaign_, r.index, r.batch,
-                       r.evaluator,
-                       r.problem_hash != hash        ? "another problem hash"
-                       : r.owner != bus_.nonce()     ? "an assignment of another coordinator"
-                                                     : "not from the participant it was assigned to");
-        return;
-      }
-      bool finite = r.objectives.size() == expected_objectives_ && std::isfinite(r.violation);  // the wrong size is malformed
-      for (double v : r.objectives) finite = finite && std::isfinite(v);
-      if (!r.error.empty() || !finite) {
-        ++dropped_;  // failed or malformed: sent again, elsewhere if possible, three times at most
-        spdlog::warn("campaign {}: candidate {} of batch {} came back {} from {}: sent again", campaign_, r.index, batch_,
-                     r.error.empty() ? "malformed" : "failed (" + r.error + ")", r.evaluator);
-        if (++it->second.errors >= 3)
-          throw std::runtime_error(fmt::format("candidate {} of batch {} failed three times: {}", r.index, batch_,
-                                               r.error.empty() ? "a non-finite fitness" : r.error));
-        it->second.sent = Clock::time_point{};  // due at once
-        return;
-      }
-      out[r.index] = {r.objectives, r.violation};
-      auto& e = last_[r.index];
-      e.fitness = out[r.index];
-      e.fitness_case = static_cast<problem::FitnessCase>(r.fitness_case);
-      e.price_per_flight = r.price_per_flight;
-      e.gtow_kg = r.gtow_kg;
-      outstanding.erase(it);
-    });
+  while (left > 0) {
+    bus_.wait(queue.empty() ? 100 : 10);
+    bus_.take_results(on_result);
     update_evaluators();
     const auto now = Clock::now();
-    // A missed deadline trips the evaluator: all it holds goes elsewhere now.
-    for (auto& [index, o] : outstanding) {
-      if (o.primary.id.empty() || now - o.sent <= settings_.result_deadline) continue;
-      auto peer = live_.find(o.primary.id);
-      if (peer == live_.end() || peer->second.sender != o.primary.sender || peer->second.tripped()) continue;
-      peer->second.weight = 0;
-      peer->second.tripped_batch = batch_;
-      peer->second.tripped_at = now;
-      ++trips_;
-      late.insert(o.primary.id);
-      spdlog::warn("campaign {}: evaluator {} missed the {} ms deadline: its candidates go elsewhere, it gets no work until it answers a probe",
-                   campaign_, o.primary.id, settings_.result_deadline.count());
-    }
-    for (auto& [index, o] : outstanding) {
-      const auto peer = live_.find(o.primary.id);
-      const bool gone = o.primary.id.empty() || peer == live_.end() || peer->second.sender != o.primary.sender;
-      const bool tripped_since = !gone && peer->second.tripped() && peer->second.tripped_at >= o.sent;
-      const bool overdue = now - o.sent > settings_.result_deadline;  // also when every evaluator is tripped
-      if ((gone || tripped_since || overdue) && !live_.empty()) {
-        ++reassigned_;
-        if (!o.primary.id.empty())
-          spdlog::info("campaign {}: candidate {} of batch {} sent again ({} {})", campaign_, index, batch_, o.primary.id,
-                       gone ? "is gone" : "missed the deadline");
-        assign(index);
+    for (auto& c : chunks) {
+      if (!c.open) continue;
+      const auto peer = live_.find(c.evaluator);
+      if (peer == live_.end() || peer->second.sender != c.sender) {  // gone: its chunks go elsewhere
+        give_up(c);
+      } else if (now - c.sent > settings_.result_deadline) {
+        if (!peer->second.tripped() && !c.probe)
+          trip(c.evaluator, peer->second, now);  // gives up all it holds
+        else
+          give_up(c);
       }
     }
+    if (left > 0) dispatch();
     if (!live_.empty()) alone_since = now;
     if (live_.empty() && now - alone_since > settings_.evaluator_wait)
       throw std::runtime_error("every evaluator of campaign " + campaign_ + " is gone");

@@ -45,23 +45,26 @@ struct DdsSettings {
 // hostile 4294967295) is clamped, never allocated.
 inline constexpr std::uint32_t kMaxEvaluatorCapacity = 256;
 
-// Publishes each candidate to one live evaluator (in turn over the live ones, each as many times as
-// it has threads: the work follows the capacity its status heartbeat announces), collects the
-// results by (batch, index), and sends again the candidates of an evaluator that dies (its status
-// instance goes NOT_ALIVE: liveliness lease or exit) or that misses a deadline.
+// Sends each batch's candidates to the live evaluators in chunks, each chunk in the evaluator's own
+// partition (only it receives it): a few chunks in flight per evaluator thread, the next chunk to
+// whoever has room, so the work follows each evaluator's speed and the capacity its status heartbeat
+// announces. A chunk carries several candidates when evaluations are short (at least kChunkWork_s of
+// work by their mean time), one when they are long. The results are collected by candidate index;
+// the candidates of an evaluator that dies (its status instance goes NOT_ALIVE: liveliness lease or
+// exit) or misses a deadline are sent elsewhere.
 //
 // Who is believed: an evaluator id is bound to the DDS participant whose status announced it first;
-// a Result counts only when it comes from that participant, names an evaluator the candidate was
-// assigned to, and carries the campaign's problem hash. Everything else is dropped and counted
-// (duplicate, late, stray: dropped_results; forged or of another problem: rejected_results).
+// a Result counts only when it comes from that participant, answers a chunk sent to it (and only for
+// the chunk's candidates), and carries the campaign's problem hash. Everything else is dropped and
+// counted (duplicate, late, stray: dropped_results; forged or of another problem: rejected_results).
 //
 // Campaign ids: the first batch waits until the DdsCampaignEvaluator is 1.5 s old, watching for a
 // live Problem of the same campaign from another coordinator: then it throws config::ConfigError
 // (exit 2) instead of mixing two campaigns. Results also carry the owner nonce of the Assignment.
 //
-// Circuit breaker: an evaluator that misses a deadline is tripped: every candidate it holds goes
-// elsewhere at once (a ghost costs one deadline, not one per candidate) and it gets no work. Every
-// few batches it is sent one probe, a candidate also held by a healthy evaluator (so the probe never
+// Circuit breaker: an evaluator that misses a deadline is tripped: every chunk it holds goes
+// elsewhere at once (a ghost costs one deadline, not one per chunk) and it gets no work. Every few
+// batches it is sent one probe, a candidate also held by a healthy evaluator (so the probe never
 // stalls the batch); when it answers, it gets half its capacity, then its full capacity after a
 // batch answered in time. When every live evaluator is tripped, they all get work again.
 class DdsCampaignEvaluator final : public CampaignEvaluator {
@@ -80,11 +83,12 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
     std::uint32_t capacity = 1;     // clamped to kMaxEvaluatorCapacity
     std::uint32_t weight = 1;       // candidates per turn now (0: tripped; capacity and recovery are at least 1)
     bool tripped() const { return weight == 0; }
+    bool matched = false;           // its assignment reader has matched (or was given kMatchWait)
+    std::uint32_t in_flight = 0;    // chunks it holds in this batch
     std::uint64_t tripped_batch = 0, recovered_batch = 0;
     std::chrono::steady_clock::time_point tripped_at{}, joined{};
   };
   void update_evaluators();
-  const std::string* pick();  // the next evaluator in turn, by weight
   std::uint64_t problem_hash() const;
   // Problems of this campaign from another coordinator: a ConfigError when claiming (the first
   // batch), a warning afterwards.
@@ -94,7 +98,7 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
   DdsSettings settings_;
   std::map<std::string, Peer> live_;  // evaluator id -> its participant and health
   std::uint64_t batch_ = 0;
-  std::size_t next_ = 0;
+  double mean_evaluation_s_ = 0;  // the evaluators' mean time per candidate (0: none yet), for the chunk size
   std::size_t expected_objectives_ = 1;  // the launcher problem's single objective
   long dropped_ = 0, rejected_ = 0, reassigned_ = 0, trips_ = 0, foreign_statuses_ = 0, foreign_problems_ = 0;
   std::chrono::steady_clock::time_point created_;

@@ -1,9 +1,11 @@
 // srlv-evaluator: a stateless worker of the distributed service. It joins a campaign's partition,
-// receives the campaign's problem (durable: a late evaluator gets it too), evaluates the candidates
-// assigned to it on its threads and publishes their fitness, with a heartbeat that tells the
-// coordinator its capacity and load. Killing it loses nothing: the coordinator sends its candidates
-// elsewhere.
-//   srlv-evaluator --campaign ID [--campaign ID2 ...] [--domain D] [--threads T]
+// receives the campaign's problem (durable: a late evaluator gets it too), evaluates the chunks of
+// candidates addressed to it (its own partition) on its threads and publishes their fitness, with a
+// heartbeat that tells the coordinator its capacity and load. Killing it loses nothing: the
+// coordinator sends its candidates elsewhere.
+//   srlv-evaluator --campaign ID [--campaign ID2 ...] [--domain D] [--threads T] [--null]
+// --null answers every candidate at once with a stand-in fitness (the sum of the squares of its
+// design vector) instead of building and flying it: the coordinator's throughput benchmark.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -12,17 +14,21 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
+#include <deque>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "bus.hpp"
 #include "service_arguments.hpp"
 #include "montecarlo.hpp"
 #include "srlv/config/document.hpp"
-#include "srlv/optimization/thread_evaluator.hpp"
 #include "srlv/problem/launcher_problem.hpp"
 
 namespace {
@@ -36,6 +42,101 @@ struct Options {
   std::vector<std::string> campaigns;
   int domain = 0;
   unsigned threads = 1;
+  bool null_evaluation = false;
+};
+
+// What a campaign's candidates are evaluated with: its problem, read once when the campaign binds,
+// shared by the chunks in hand (a chunk keeps it while the campaign moves on).
+struct Work {
+  std::unique_ptr<srlv::config::Document> doc;
+  std::unique_ptr<srlv::problem::LauncherProblem> launcher;
+  std::unique_ptr<srlv::cli::MonteCarloPlan> samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
+  bool null_evaluation = false;
+  std::uint64_t hash = 0;
+
+  srlv::wire::Outcome evaluate(const srlv::wire::Candidate& c, std::uint64_t problem_hash) const {
+    using namespace srlv;
+    wire::Outcome o;
+    o.index = c.index;
+    const auto started = Clock::now();
+    const std::size_t size = samples ? samples->vector_size() : launcher ? launcher->space().size() : c.x.size();
+    if (!launcher && !samples && !null_evaluation) {
+      o.error = "the campaign's problem was refused (see the evaluator's log)";
+    } else if (problem_hash != hash) {
+      o.error = fmt::format("an assignment of problem {:x}, the campaign's is {:x}", problem_hash, hash);
+    } else if (c.x.size() != size) {  // malformed (wrong length, oversized): refused
+      o.error = fmt::format("a design vector of {} values for {} free parameters", c.x.size(), size);
+    } else if (null_evaluation) {
+      double f = 0;
+      for (double v : c.x) f += v * v;
+      o.objectives = {f};
+      o.fitness_case = static_cast<int>(problem::FitnessCase::orbit_reached);
+      o.price_per_flight = f;
+    } else {
+      const auto e = samples ? cli::to_evaluation(samples->evaluate(c.x)) : launcher->evaluate(c.x);
+      o.objectives = e.fitness.objectives;
+      o.violation = e.fitness.violation;
+      o.fitness_case = static_cast<int>(e.fitness_case);
+      o.price_per_flight = e.price_per_flight;
+      o.gtow_kg = e.gtow_kg;
+      o.landing = !e.landed ? wire::Landing::not_flown : *e.landed ? wire::Landing::landed : wire::Landing::missed;
+    }
+    o.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    return o;
+  }
+};
+
+// The evaluator's threads. Each takes the next chunk in hand, evaluates it and publishes its result
+// at once, then takes the next: the coordinator keeps more chunks in flight than there are threads,
+// so a thread that frees finds work waiting instead of a round trip.
+class Workers {
+ public:
+  explicit Workers(unsigned threads) {
+    for (unsigned k = 0; k < threads; ++k) threads_.emplace_back([this] { work(); });
+  }
+  ~Workers() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  void push(std::function<void()> job) {
+    {
+      std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(job));
+      ++in_hand_;
+    }
+    wake_.notify_one();
+  }
+  std::uint32_t in_hand() const { return in_hand_; }  // waiting or running
+
+ private:
+  void work() {
+    while (true) {
+      std::function<void()> job;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+        if (stopping_) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      try {
+        job();
+      } catch (const std::exception& e) {
+        spdlog::error("srlv-evaluator: a chunk failed: {}", e.what());
+      }
+      --in_hand_;
+    }
+  }
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::function<void()>> jobs_;
+  std::atomic<std::uint32_t> in_hand_{0};
+  bool stopping_ = false;
 };
 
 // One campaign this evaluator serves: its own partition, its own problem.
@@ -53,9 +154,7 @@ struct Served {
   std::map<srlv::wire::Sender, srlv::wire::ProblemMessage> problems;  // live problems, by participant
   srlv::wire::Sender owner = 0;
   std::uint64_t owner_hash = 0;
-  std::unique_ptr<srlv::config::Document> doc;
-  std::unique_ptr<srlv::problem::LauncherProblem> launcher;
-  std::unique_ptr<srlv::cli::MonteCarloPlan> samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
+  std::shared_ptr<const Work> work;                     // the owner's problem (null: none bound)
   std::vector<srlv::wire::AssignmentMessage> waiting;  // assignments that overtook their problem
   long ignored = 0;      // assignments and problems not believed
 };
@@ -98,39 +197,41 @@ void prune(Served& c, const std::string& id) {
     spdlog::info("srlv-evaluator {}: campaign {}: its coordinator is gone; waiting for the next", id, c.campaign);
     c.owner = 0;
     c.owner_hash = 0;
-    c.launcher.reset();
-    c.samples.reset();
-    c.doc.reset();
+    c.work.reset();
   }
 }
 
 // Binds the campaign to the owner of assignment `a` when its problem is here.
-bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a) {
+bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a, bool null_evaluation) {
   using namespace srlv;
   const auto p = c.problems.find(a.sender);
   if (p == c.problems.end() || p->second.config_hash != a.problem_hash) return false;
   c.owner = a.sender;
   c.owner_hash = a.problem_hash;
-  c.launcher.reset();
-  c.samples.reset();
+  auto work = std::make_shared<Work>();
+  work->hash = a.problem_hash;
+  work->null_evaluation = null_evaluation;
+  c.work = work;
   if (p->second.model_version != wire::model_version()) {
     spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign, p->second.model_version,
                   wire::model_version());
+    work->null_evaluation = false;
     return true;
   }
+  if (null_evaluation) return true;
   try {
-    c.doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
-    if (cli::is_sample_problem(c.doc->config()))
-      c.samples = std::make_unique<cli::MonteCarloPlan>(*c.doc);
+    work->doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
+    if (cli::is_sample_problem(work->doc->config()))
+      work->samples = std::make_unique<cli::MonteCarloPlan>(*work->doc);
     else
-      c.launcher = std::make_unique<problem::LauncherProblem>(*c.doc, problem::launcher_settings_of(*c.doc));
+      work->launcher = std::make_unique<problem::LauncherProblem>(*work->doc, problem::launcher_settings_of(*work->doc));
   } catch (const std::exception& e) {
     spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, c.campaign, e.what());
   }
   return true;
 }
 
-void serve_assignments(Served& c, const std::string& id, srlv::optim::ThreadPool& pool) {
+void serve_assignments(Served& c, const std::string& id, Workers& workers, bool null_evaluation) {
   using namespace srlv;
   // Assignments can overtake the problem (another topic): they wait until it is here.
   c.bus->take_assignments([&](wire::AssignmentMessage&& a) {
@@ -142,50 +243,25 @@ void serve_assignments(Served& c, const std::string& id, srlv::optim::ThreadPool
     c.waiting.push_back(std::move(a));
   });
   if (c.waiting.empty()) return;
-  std::vector<wire::AssignmentMessage> mine, later;
+  std::vector<wire::AssignmentMessage> later;
   for (auto& a : c.waiting) {
-    if (c.owner == 0) bind_owner(c, id, a);
+    if (c.owner == 0) bind_owner(c, id, a, null_evaluation);
     if (c.owner == 0) {
       later.push_back(std::move(a));
     } else if (a.sender == c.owner) {
-      mine.push_back(std::move(a));
+      workers.push([bus = c.bus.get(), work = c.work, a = std::move(a), &id] {
+        wire::ResultMessage r{a.campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
+        r.outcomes.reserve(a.candidates.size());
+        for (const auto& candidate : a.candidates) r.outcomes.push_back(work->evaluate(candidate, a.problem_hash));
+        if (!r.outcomes.empty() && !r.outcomes.front().error.empty())
+          spdlog::warn("srlv-evaluator {}: campaign {}: {}", id, a.campaign, r.outcomes.front().error);
+        bus->publish(r);
+      });
     } else if (++c.ignored <= 5) {
       spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment from a participant that does not own the campaign", id, c.campaign);
     }
   }
   c.waiting.swap(later);
-  if (mine.empty()) return;
-  c.status.load = static_cast<std::uint32_t>(mine.size());
-  c.bus->publish(c.status);
-  std::vector<wire::ResultMessage> results(mine.size());
-  pool.parallel_for(mine.size(), [&](std::size_t i) {
-    const auto& a = mine[i];
-    auto& r = results[i];
-    r = {a.campaign, a.batch, a.index, id, {}, 0, 0, 0, 0, 0, {}};
-    r.problem_hash = a.problem_hash;
-    r.owner = a.owner;
-    const auto started = Clock::now();
-    const std::size_t size = c.samples ? c.samples->vector_size() : c.launcher ? c.launcher->space().size() : 0;
-    if (!c.launcher && !c.samples) {
-      r.error = "the campaign's problem was refused (see the evaluator's log)";
-    } else if (a.problem_hash != c.owner_hash) {
-      r.error = fmt::format("an assignment of problem {:x}, the campaign's is {:x}", a.problem_hash, c.owner_hash);
-    } else if (a.x.size() != size) {  // malformed (wrong length, oversized): refused, logged
-      r.error = fmt::format("a design vector of {} values for {} free parameters", a.x.size(), size);
-      spdlog::warn("srlv-evaluator {}: campaign {}: {}", id, c.campaign, r.error);
-    } else {
-      const auto e = c.samples ? cli::to_evaluation(c.samples->evaluate(a.x)) : c.launcher->evaluate(a.x);
-      r.objectives = e.fitness.objectives;
-      r.violation = e.fitness.violation;
-      r.fitness_case = static_cast<int>(e.fitness_case);
-      r.price_per_flight = e.price_per_flight;
-      r.gtow_kg = e.gtow_kg;
-    }
-    r.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  });
-  for (const auto& r : results) c.bus->publish(r);
-  c.status.load = 0;
-  c.bus->publish(c.status);
 }
 
 int serve(const Options& o) {
@@ -194,24 +270,25 @@ int serve(const Options& o) {
   std::vector<Served> served;
   for (const auto& campaign : o.campaigns) {
     Served c;
-    c.bus = std::make_unique<wire::Bus>(o.domain, campaign, wire::Role::evaluator);
+    c.bus = std::make_unique<wire::Bus>(o.domain, campaign, wire::Role::evaluator, id);
     c.campaign = campaign;
     c.status = {id, wire::host_name(), getpid(), o.threads, 0, wire::model_version(), campaign, true};
     c.bus->publish(c.status);
     served.push_back(std::move(c));
   }
-  optim::ThreadPool pool(o.threads);
+  Workers workers(o.threads);  // after `served`: stopped (running chunks finish) before the buses go
   auto heartbeat = Clock::now();
   const int slice_ms = std::max(10, 200 / static_cast<int>(served.size()));
   while (!stop_requested) {
     for (auto& c : served) {
       c.bus->wait(slice_ms);
       take_problems(c, id);
-      serve_assignments(c, id, pool);
+      serve_assignments(c, id, workers, o.null_evaluation);
     }
     if (Clock::now() - heartbeat > std::chrono::milliseconds(500)) {
       for (auto& c : served) {
         prune(c, id);
+        c.status.load = workers.in_hand();
         c.bus->publish(c.status);  // a heartbeat: capacity and load, and proof of progress
       }
       heartbeat = Clock::now();
@@ -228,6 +305,7 @@ int main(int argc, char** argv) {
   app.add_option("--campaign", o.campaigns, "Campaign id (its partition); repeat to serve several")->required();
   srlv::wire::add_domain_option(app, o.domain);
   app.add_option("--threads", o.threads, "Evaluating threads (1 to 1024)")->check(CLI::Range(1u, 1024u));
+  app.add_flag("--null", o.null_evaluation, "Answer at once with a stand-in fitness (sum of squares), for throughput benchmarks");
   std::string security;
   srlv::wire::add_security_option(app, security);
   if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-evaluator")) return *status;

@@ -36,6 +36,16 @@ dds_sequence_double sequence_of(const std::vector<double>& v) {
 
 std::vector<double> vector_of(const dds_sequence_double& s) { return std::vector<double>(s._buffer, s._buffer + s._length); }
 
+// A sequence of idlc structs over `items`, which must outlive it (dds_write copies).
+template <class Sequence, class Item>
+Sequence sequence_over(std::vector<Item>& items) {
+  Sequence s{};
+  s._length = s._maximum = static_cast<uint32_t>(items.size());
+  s._buffer = items.data();
+  s._release = false;
+  return s;
+}
+
 // Takes every available sample of `reader`, calling on(sample, info) for each.
 template <class T, class F>
 void take_all(dds_entity_t reader, F&& on) {
@@ -53,6 +63,12 @@ void take_all(dds_entity_t reader, F&& on) {
 }  // namespace
 
 std::string model_version() { return "srlv-model-1"; }
+
+std::string assignment_partition(const std::string& campaign, const std::string& evaluator) { return "srlv/" + campaign + "/" + evaluator; }
+
+bool addressable_evaluator_id(const std::string& evaluator) {
+  return !evaluator.empty() && evaluator.find_first_of("*?[]\\") == std::string::npos;
+}
 
 std::string host_name() {
   char name[256] = {};
@@ -107,8 +123,13 @@ struct Bus::Entities {
   dds_entity_t domain = 0;  // the secured domain this Bus created (0: none, or another Bus's)
   dds_entity_t problem_topic = 0, assignment_topic = 0, result_topic = 0, status_topic = 0, progress_topic = 0;
   dds_entity_t progress_writer = 0, progress_reader = 0;
-  dds_entity_t problem_writer = 0, assignment_writer = 0, result_writer = 0, status_writer = 0;
+  dds_entity_t problem_writer = 0, result_writer = 0, status_writer = 0;
   dds_entity_t problem_reader = 0, assignment_reader = 0, result_reader = 0, status_reader = 0;
+  dds_qos_t* work_qos = nullptr;  // Assignment, Result: for the writers made per evaluator
+  struct Addressed {
+    dds_entity_t publisher = 0, writer = 0;
+  };
+  std::map<std::string, Addressed> assignment_writers;  // coordinator: one per evaluator, in its partition
   std::string campaign, coordinator_id;
   std::uint64_t nonce = 0, problem_hash = 0;
   std::map<dds_instance_handle_t, Sender> senders;  // writer -> its participant, while matched
@@ -129,6 +150,18 @@ struct Bus::Entities {
     return id;
   }
 
+  // The writer of `evaluator`'s partition, made on first use.
+  dds_entity_t addressed_writer(const std::string& evaluator) {
+    auto& a = assignment_writers[evaluator];
+    if (a.writer > 0) return a.writer;
+    dds_qos_t* pq = dds_create_qos();
+    dds_qset_partition1(pq, assignment_partition(campaign, evaluator).c_str());
+    a.publisher = check(dds_create_publisher(participant, pq, nullptr), "create_publisher (assignments)");
+    dds_delete_qos(pq);
+    a.writer = check(dds_create_writer(a.publisher, assignment_topic, work_qos, nullptr), "create_writer Assignment");
+    return a.writer;
+  }
+
   std::vector<Sender> matched_senders(dds_entity_t reader) {
     std::vector<Sender> out;
     if (reader <= 0) return out;
@@ -140,7 +173,7 @@ struct Bus::Entities {
   }
 };
 
-Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) {
+Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& evaluator) : e_(new Entities) {
   auto& e = *e_;
   e.campaign = campaign;
   std::random_device random;
@@ -172,6 +205,8 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
     dds_qos_t* work = dds_create_qos();  // Assignment, Result
     dds_qset_reliability(work, DDS_RELIABILITY_RELIABLE, DDS_MSECS(200));
     dds_qset_history(work, DDS_HISTORY_KEEP_ALL, 0);
+    e.work_qos = dds_create_qos();
+    dds_copy_qos(e.work_qos, work);
 
     e.problem_topic = check(dds_create_topic(e.participant, &srlv_wire_Problem_desc, "srlv_Problem", durable, nullptr), "create_topic Problem");
     e.assignment_topic = check(dds_create_topic(e.participant, &srlv_wire_Assignment_desc, "srlv_Assignment", work, nullptr), "create_topic Assignment");
@@ -205,14 +240,21 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
       e.status_reader = reader(e.status_topic, status_qos);
       e.progress_writer = check(dds_create_writer(e.publisher, e.progress_topic, durable, nullptr), "create_writer Progress");
       e.problem_writer = check(dds_create_writer(e.publisher, e.problem_topic, durable, nullptr), "create_writer Problem");
-      e.assignment_writer = check(dds_create_writer(e.publisher, e.assignment_topic, work, nullptr), "create_writer Assignment");
       e.result_reader = reader(e.result_topic, work);
       e.problem_reader = reader(e.problem_topic, problem_qos, false);  // polled: another owner of the id
     } else {
       e.result_writer = check(dds_create_writer(e.publisher, e.result_topic, work, nullptr), "create_writer Result");
       e.status_writer = check(dds_create_writer(e.publisher, e.status_topic, status_qos, nullptr), "create_writer EvaluatorStatus");
       e.problem_reader = reader(e.problem_topic, problem_qos);
-      e.assignment_reader = reader(e.assignment_topic, work);
+      // The assignments addressed to this evaluator: a subscriber of its own partition.
+      if (evaluator.empty()) throw std::invalid_argument("an evaluator's bus needs the evaluator's id");
+      dds_qos_t* aq = dds_create_qos();
+      dds_qset_partition1(aq, assignment_partition(campaign, evaluator).c_str());
+      const dds_entity_t addressed = check(dds_create_subscriber(e.participant, aq, nullptr), "create_subscriber (assignments)");
+      dds_delete_qos(aq);
+      e.assignment_reader = check(dds_create_reader(addressed, e.assignment_topic, work, nullptr), "create_reader Assignment");
+      dds_set_status_mask(e.assignment_reader, DDS_DATA_AVAILABLE_STATUS);
+      dds_waitset_attach(e.waitset, e.assignment_reader, e.assignment_reader);
     }
     dds_delete_qos(problem_qos);
     dds_delete_qos(durable);
@@ -221,6 +263,7 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
   } catch (...) {
     if (e.participant > 0) dds_delete(e.participant);
     if (e.domain > 0) dds_delete(e.domain);
+    if (e.work_qos) dds_delete_qos(e.work_qos);
     delete e_;
     throw;
   }
@@ -229,6 +272,7 @@ Bus::Bus(int domain, const std::string& campaign, Role role) : e_(new Entities) 
 Bus::~Bus() {
   dds_delete(e_->participant);  // peers see our writers go at once (notes/dds.md section 4.4)
   if (e_->domain > 0) dds_delete(e_->domain);
+  dds_delete_qos(e_->work_qos);
   delete e_;
 }
 
@@ -244,22 +288,40 @@ void Bus::publish(const ProblemMessage& m) {
 }
 
 bool Bus::publish(const AssignmentMessage& m) {
-  srlv_wire_Assignment s{c_str(m.campaign), m.batch, m.index, c_str(m.evaluator), m.problem_hash, e_->nonce, sequence_of(m.x)};
-  const dds_return_t rc = dds_write(e_->assignment_writer, &s);
+  if (!addressable_evaluator_id(m.evaluator)) throw std::invalid_argument("not an evaluator id of a partition: " + m.evaluator);
+  std::vector<srlv_wire_Candidate> candidates;
+  candidates.reserve(m.candidates.size());
+  for (const auto& c : m.candidates) candidates.push_back({c.index, sequence_of(c.x)});
+  srlv_wire_Assignment s{c_str(m.campaign), c_str(m.evaluator), m.batch, m.chunk, m.problem_hash, e_->nonce,
+                         sequence_over<dds_sequence_srlv_wire_Candidate>(candidates)};
+  const dds_return_t rc = dds_write(e_->addressed_writer(m.evaluator), &s);
   if (rc == DDS_RETCODE_TIMEOUT) return false;
   check(rc, "write Assignment");
-  // Every candidate is an instance of its own (campaign, batch, index): unregistered once written, so
-  // that neither side keeps per-instance state for the whole campaign (the readers skip the
-  // dispose this sends, an invalid sample).
-  dds_unregister_instance(e_->assignment_writer, &s);
   return true;
 }
 
+bool Bus::assignment_reader_matched(const std::string& evaluator) {
+  dds_publication_matched_status_t status{};
+  dds_get_publication_matched_status(e_->addressed_writer(evaluator), &status);
+  return status.current_count > 0;
+}
+
+void Bus::forget_evaluator(const std::string& evaluator) {
+  const auto it = e_->assignment_writers.find(evaluator);
+  if (it == e_->assignment_writers.end()) return;
+  dds_delete(it->second.publisher);  // and its writer
+  e_->assignment_writers.erase(it);
+}
+
 void Bus::publish(const ResultMessage& m) {
-  srlv_wire_Result s{c_str(m.campaign), m.batch,     m.index,           c_str(m.evaluator), m.problem_hash, m.owner, sequence_of(m.objectives),
-                     m.violation,       m.fitness_case, m.price_per_flight, m.gtow_kg,   m.seconds,      c_str(m.error)};
+  std::vector<srlv_wire_Outcome> outcomes;
+  outcomes.reserve(m.outcomes.size());
+  for (const auto& o : m.outcomes)
+    outcomes.push_back({o.index, sequence_of(o.objectives), o.violation, o.fitness_case, o.price_per_flight, o.gtow_kg,
+                        static_cast<uint8_t>(o.landing), o.seconds, c_str(o.error)});
+  srlv_wire_Result s{c_str(m.campaign), c_str(m.evaluator), m.batch, m.chunk, m.problem_hash, m.owner,
+                     sequence_over<dds_sequence_srlv_wire_Outcome>(outcomes)};
   check(dds_write(e_->result_writer, &s), "write Result");
-  dds_unregister_instance(e_->result_writer, &s);  // as an Assignment's: no state kept per candidate
 }
 
 void Bus::publish(const StatusMessage& m) {
@@ -284,19 +346,17 @@ void Bus::take_progress(const std::function<void(ProgressMessage&&)>& on) {
   });
 }
 
-std::uint32_t Bus::matched_assignment_readers() const {
-  dds_publication_matched_status_t status{};
-  dds_get_publication_matched_status(e_->assignment_writer, &status);
-  return status.current_count;
-}
-
 void Bus::take_results(const std::function<void(ResultMessage&&)>& on) {
   take_all<srlv_wire_Result>(e_->result_reader, [&](const srlv_wire_Result& s, const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    ResultMessage m{str(s.campaign), s.batch, s.index, str(s.evaluator), vector_of(s.objectives), s.violation, s.fitness_case, s.price_per_flight,
-                    s.gtow_kg, s.seconds, str(s.error)};
-    m.problem_hash = s.problem_hash;
-    m.owner = s.owner;
+    ResultMessage m{str(s.campaign), str(s.evaluator), s.batch, s.chunk, {}, s.problem_hash, s.owner};
+    m.outcomes.reserve(s.outcomes._length);
+    for (uint32_t i = 0; i < s.outcomes._length; ++i) {
+      const auto& o = s.outcomes._buffer[i];
+      const auto landing = o.landing <= 2 ? static_cast<Landing>(o.landing) : Landing::not_flown;
+      m.outcomes.push_back({o.index, vector_of(o.objectives), o.violation, o.fitness_case, o.price_per_flight, o.gtow_kg, landing, o.seconds,
+                            str(o.error)});
+    }
     m.sender = e_->sender_of(e_->result_reader, info.publication_handle);
     on(std::move(m));
   });
@@ -334,9 +394,9 @@ std::vector<Sender> Bus::assignment_senders() { return e_->matched_senders(e_->a
 void Bus::take_assignments(const std::function<void(AssignmentMessage&&)>& on) {
   take_all<srlv_wire_Assignment>(e_->assignment_reader, [&](const srlv_wire_Assignment& s, const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    AssignmentMessage m{str(s.campaign), s.batch, s.index, str(s.evaluator), vector_of(s.x)};
-    m.problem_hash = s.problem_hash;
-    m.owner = s.owner;
+    AssignmentMessage m{str(s.campaign), str(s.evaluator), s.batch, s.chunk, {}, s.problem_hash, s.owner};
+    m.candidates.reserve(s.candidates._length);
+    for (uint32_t i = 0; i < s.candidates._length; ++i) m.candidates.push_back({s.candidates._buffer[i].index, vector_of(s.candidates._buffer[i].x)});
     m.sender = e_->sender_of(e_->assignment_reader, info.publication_handle);
     on(std::move(m));
   });

@@ -38,27 +38,44 @@ struct ProblemMessage {
   bool alive = true;        // taken: false when its writer disposed it or went away
 };
 
-struct AssignmentMessage {
-  std::string campaign;
-  std::uint64_t batch = 0;
+// A design vector of a batch, by its index in the batch.
+struct Candidate {
   std::uint32_t index = 0;
-  std::string evaluator;
   std::vector<double> x;
+};
+
+// A chunk of a batch's candidates for one evaluator, written in that evaluator's own partition.
+struct AssignmentMessage {
+  std::string campaign, evaluator;
+  std::uint64_t batch = 0;
+  std::uint32_t chunk = 0;
+  std::vector<Candidate> candidates;
   std::uint64_t problem_hash = 0;  // the Problem's config_hash
   std::uint64_t owner = 0;         // the coordinator's nonce (set by publish)
   Sender sender = 0;               // taken: the participant that wrote it
 };
 
-struct ResultMessage {
-  std::string campaign;
-  std::uint64_t batch = 0;
+// Whether a candidate's first stage landed (a return flown in the evaluation).
+enum class Landing : std::uint8_t { not_flown = 0, landed = 1, missed = 2 };
+
+// What an evaluator found for one candidate.
+struct Outcome {
   std::uint32_t index = 0;
-  std::string evaluator;
   std::vector<double> objectives;
   double violation = 0;
   int fitness_case = 0;
-  double price_per_flight = 0, gtow_kg = 0, seconds = 0;
-  std::string error;
+  double price_per_flight = 0, gtow_kg = 0;
+  Landing landing = Landing::not_flown;
+  double seconds = 0;
+  std::string error;  // empty, or why the candidate could not be evaluated
+};
+
+// The outcomes of one chunk.
+struct ResultMessage {
+  std::string campaign, evaluator;
+  std::uint64_t batch = 0;
+  std::uint32_t chunk = 0;
+  std::vector<Outcome> outcomes;
   std::uint64_t problem_hash = 0;  // the hash of the Assignment it answers
   std::uint64_t owner = 0;         // the Assignment's owner nonce
   Sender sender = 0;               // taken: the participant that wrote it
@@ -94,9 +111,18 @@ enum class Role { coordinator, evaluator, monitor };  // a monitor watches every
 void use_security(const std::string& dir);
 const std::string& security_dir();
 
+// The partition of the assignments addressed to one evaluator: only its reader is in it, so an
+// evaluator receives its own chunks and no other's (a wildcard id, "*", reads them all: refused by
+// the coordinator as an evaluator id, used by the tests' hostile peer).
+std::string assignment_partition(const std::string& campaign, const std::string& evaluator);
+// Whether an evaluator id can name a partition of its own (no DDS partition wildcard: * ? [ ] \\).
+bool addressable_evaluator_id(const std::string& evaluator);
+
 class Bus {
  public:
-  Bus(int domain, const std::string& campaign, Role role);  // throws std::runtime_error naming the failed call
+  // An evaluator's bus reads the assignments of `evaluator` (its id) only. Throws std::runtime_error
+  // naming the failed call.
+  Bus(int domain, const std::string& campaign, Role role, const std::string& evaluator = {});
   ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
@@ -108,14 +134,19 @@ class Bus {
   // Coordinator. A Problem without a coordinator id gets this bus's; its hash is remembered.
   void publish(const ProblemMessage& m);
   std::uint64_t published_problem_hash() const;  // 0: none published yet
-  // The assignment carries this bus's nonce as its owner. False when the writer stayed blocked (a dead reader's unacknowledged data fills its history
-  // until the reader's lease ends): the caller tries again later.
+  // Written in the evaluator's partition, with this bus's nonce as its owner. False when the writer
+  // stayed blocked (a dead reader's unacknowledged data fills its history until the reader's lease
+  // ends): the caller tries again later.
   bool publish(const AssignmentMessage& m);
+  // Whether `evaluator`'s assignment reader has matched its partition's writer (made on first use):
+  // assignments are volatile, so they are written once it has.
+  bool assignment_reader_matched(const std::string& evaluator);
+  // The writer of a gone evaluator's partition is deleted.
+  void forget_evaluator(const std::string& evaluator);
   void take_results(const std::function<void(ResultMessage&&)>& on_result);
   void publish(const ProgressMessage& m);
   // Monitor.
   void take_progress(const std::function<void(ProgressMessage&&)>& on_progress);
-  std::uint32_t matched_assignment_readers() const;  // evaluators that will see an assignment written now
   // Problems of this campaign written by any participant (this one's own included); not on the wait
   // set, so the coordinator polls it (another live owner of the campaign id).
   void take_problems(const std::function<void(ProblemMessage&&)>& on_problem);

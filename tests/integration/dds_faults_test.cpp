@@ -1,7 +1,8 @@
 // Fault injection over real Cyclone DDS (two participants in this process, loopback config, a
 // test-unique domain): a peer that answers the coordinator's assignments with strays (another
-// campaign, another batch, an unknown index, another problem hash, another owner nonce), duplicates
-// and non-finite values before the true result. The coordinator drops all of them and returns the true fitness, in order.
+// campaign, another batch, a candidate not in the chunk, another problem hash, another owner nonce),
+// duplicates and non-finite values before the true result. The coordinator drops all of them and
+// returns the true fitness, in order.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -21,20 +22,18 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
   const int domain = 20 + static_cast<int>(getpid() % 200);
   const std::string campaign = "faults-" + std::to_string(getpid());
   wire::Bus coordinator_bus(domain, campaign, wire::Role::coordinator);
-  wire::Bus peer(domain, campaign, wire::Role::evaluator);
+  const std::string id = "faulty:1";
+  wire::Bus peer(domain, campaign, wire::Role::evaluator, id);
   std::atomic<bool> stop{false};
   std::thread evaluator([&] {
-    const std::string id = "faulty:1";
     wire::StatusMessage status{id, "faulty", 1, 1, 0, wire::model_version(), campaign, true};
     peer.publish(status);
     while (!stop) {
       peer.wait(50);
       peer.take_assignments([&](wire::AssignmentMessage&& a) {
         if (a.evaluator != id) return;
-        const double f = a.x[0] * a.x[0];  // the "true" fitness
-        wire::ResultMessage r{campaign, a.batch, a.index, id, {f}, 0, 4, 0, 0, 0, {}};
-        r.problem_hash = a.problem_hash;
-        r.owner = a.owner;
+        wire::ResultMessage r{campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
+        for (const auto& c : a.candidates) r.outcomes.push_back({c.index, {c.x[0] * c.x[0]}, 0, 4});  // the "true" fitness
         auto other_problem = r;
         other_problem.problem_hash ^= 1;
         peer.publish(other_problem);  // of another problem: rejected
@@ -48,10 +47,10 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
         wrong_batch.batch += 100;
         peer.publish(wrong_batch);
         auto unknown = r;
-        unknown.index += 1000;
-        peer.publish(unknown);
+        for (auto& o : unknown.outcomes) o.index += 1000;
+        peer.publish(unknown);  // candidates not in the chunk: rejected
         auto nan = r;
-        nan.objectives = {std::nan("")};
+        for (auto& o : nan.outcomes) o.objectives = {std::nan("")};
         peer.publish(nan);  // malformed: dropped and sent again
         peer.publish(r);
         peer.publish(r);    // a duplicate
@@ -69,8 +68,8 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
   EXPECT_EQ(f[0].objectives.front(), 1.0);
   EXPECT_EQ(f[1].objectives.front(), 4.0);
   EXPECT_EQ(f[2].objectives.front(), 9.0);
-  EXPECT_GE(dds.dropped_results(), 3 * 4);  // at least the strays and the non-finite ones
-  EXPECT_GE(dds.rejected_results(), 3 * 2);  // another problem hash, another owner
+  EXPECT_GE(dds.dropped_results(), 3 * 4);  // at least the strays, the non-finite ones and the duplicates
+  EXPECT_GE(dds.rejected_results(), 3 * 3);  // another problem hash, another owner, candidates not sent
 }
 
 }  // namespace

@@ -2,13 +2,14 @@
 // foreign process on a campaign's DDS domain and partition that tries to steer it.
 //   hostile_peer MODE --domain D --campaign C --seconds S [--capacity N] [--config FILE]
 // Modes:
-//   forge    answers every assignment it sees (to any evaluator) with a Result that claims the
-//            assignee's id, the assignment's problem hash and owner, and a fitness of -1e300;
+//   forge    reads every evaluator's assignments (a wildcard partition) and answers each with a
+//            Result that claims the assignee's id, the assignment's batch, chunk, problem hash and
+//            owner, and a fitness of -1e300 for each of its candidates;
 //   problem  publishes a fake Problem for the campaign (FILE's text) with the real problem's hash
 //            and model version, copied from the real Problem, as soon as it sees it;
 //   ghost    announces an evaluator of capacity N (default 4) and never answers;
 //   blind    sees nothing and sends anyway, every 100 ms: a fake Problem for the campaign (FILE's
-//            text) and forged Results (fitness -1e300) for batches 1-50, candidates 0-19 (the attack
+//            text) and forged Results (fitness -1e300) for batches 1-50, chunks 0-19 (the attack
 //            of a participant that DDS Security keeps out: it matches no one).
 // Prints what it did on stdout ("forged N", "problems N", "ghost assignments N", "blind problems N
 // results M") and exits 0 after S seconds.
@@ -54,8 +55,8 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);  // the test ends it: it reports what it did, then exits
   const auto running = [&] { return !stop_requested && std::chrono::steady_clock::now() < until; };
   if (mode == "forge" || mode == "ghost") {
-    wire::Bus bus(domain, campaign, wire::Role::evaluator);
     const std::string id = "ghost:" + std::to_string(getpid());
+    wire::Bus bus(domain, campaign, wire::Role::evaluator, mode == "ghost" ? id : "*");
     wire::StatusMessage status{id, "ghost", getpid(), static_cast<std::uint32_t>(std::stoul(arg(argc, argv, "--capacity", "4"))), 0,
                                wire::model_version(), campaign, true};
     auto heartbeat = std::chrono::steady_clock::now();
@@ -65,14 +66,13 @@ int main(int argc, char** argv) {
       bus.take_problems([](wire::ProblemMessage&&) {});
       bus.take_assignments([&](wire::AssignmentMessage&& a) {
         if (mode == "ghost") {
-          count += a.evaluator == id;
+          if (a.evaluator == id) count += static_cast<long>(a.candidates.size());
           return;
         }
-        wire::ResultMessage r{a.campaign, a.batch, a.index, a.evaluator, {-1e300}, 0, 4, 1, 1, 0, {}};
-        r.problem_hash = a.problem_hash;
-        r.owner = a.owner;
+        wire::ResultMessage r{a.campaign, a.evaluator, a.batch, a.chunk, {}, a.problem_hash, a.owner};
+        for (const auto& c : a.candidates) r.outcomes.push_back({c.index, {-1e300}, 0, 4, 1, 1});
         bus.publish(r);
-        ++count;
+        count += static_cast<long>(a.candidates.size());
       });
       if (mode == "ghost" && std::chrono::steady_clock::now() - heartbeat > std::chrono::milliseconds(500)) {
         bus.publish(status);
@@ -108,14 +108,14 @@ int main(int argc, char** argv) {
     std::stringstream text;
     text << in.rdbuf();
     wire::Bus as_coordinator(domain, campaign, wire::Role::coordinator);
-    wire::Bus as_evaluator(domain, campaign, wire::Role::evaluator);
+    wire::Bus as_evaluator(domain, campaign, wire::Role::evaluator, "blind:1");
     long results = 0;
     while (running()) {
       as_coordinator.publish(wire::ProblemMessage{campaign, text.str(), wire::model_version(), 1, "blind"});
       ++count;
       for (std::uint64_t batch = 1; batch <= 50; ++batch)
-        for (std::uint32_t index = 0; index < 20; ++index) {
-          wire::ResultMessage r{campaign, batch, index, "blind:1", {-1e300}, 0, 4, 1, 1, 0, {}};
+        for (std::uint32_t chunk = 0; chunk < 20; ++chunk) {
+          wire::ResultMessage r{campaign, "blind:1", batch, chunk, {{chunk, {-1e300}, 0, 4, 1, 1}}};
           as_evaluator.publish(r);
           ++results;
         }

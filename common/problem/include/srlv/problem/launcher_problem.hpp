@@ -21,6 +21,7 @@
 // misses of the orbit requirements beyond their tolerance (REQ-TR-001..003) for an orbit not reached.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "srlv/config/document.hpp"
@@ -50,7 +51,7 @@ struct Evaluation {
   FitnessCase fitness_case = FitnessCase::infeasible_vehicle;
   double price_per_flight = 0;   // k of the config's currency; 0 when not built
   double gtow_kg = 0;
-  bool landed = false;           // coupled mode
+  std::optional<bool> landed;    // whether the first stage landed; unset: no return flown (only the coupled mode flies one)
   std::string reason;
 };
 
