@@ -100,10 +100,12 @@ add_test(NAME integration_dds_hostile
                  $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_hostile PROPERTIES LABELS "integration;fault" TIMEOUT 300)
 # DDS Security (issue 14): a secured campaign completes, an unauthenticated participant's forged
-# Results and fake Problem reach no one (the same attack without security does).
+# Results and fake Problem reach no one (the same attack without security does); srlv study, sweep
+# --reoptimize and montecarlo --evaluators secure their evaluator processes; bad folders and domains
+# above 230 with --security exit 2.
 add_test(NAME integration_dds_security
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_security_test.py $<TARGET_FILE:srlv-coordinator>
-                 $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
+                 $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy $<TARGET_FILE:srlv>)
 set_tests_properties(integration_dds_security PROPERTIES LABELS "integration;fault" TIMEOUT 300)
 # Process lifecycle and data safety (issue 14): idle evaluator CPU, early errors, a stopped evaluator,
 # a full disk and --resume, a folder that disagrees with its checkpoint, configs that are not files.

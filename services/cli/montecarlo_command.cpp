@@ -1,5 +1,5 @@
 // srlv montecarlo --config DESIGN --samples N --seed S --out DIR [--json] [--threads T]
-// [--evaluators N --domain D]: Monte Carlo
+// [--evaluators N --domain D --security DIR]: Monte Carlo
 // of a fixed design's price per flight and GTOW over the parameters of its `sensitivity` block (or
 // the default set), each drawn from its range (uniform unless the block says normal or triangular)
 // and, with `sensitivity { cer_errors: true }`, every CER's estimate times exp(SE z), z standard
@@ -29,6 +29,8 @@
 #include "srlv/config/read_cost.hpp"
 #include "campaign.hpp"
 #include "campaign_evaluators.hpp"
+#include "service_arguments.hpp"
+#include "srlv/core/error.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
 
 namespace srlv::cli {
@@ -43,6 +45,7 @@ struct MonteCarloOptions {
   unsigned threads = 0;  // 0: one per core
   int evaluators = 0;    // evaluator processes over DDS; 0: threads in this process
   int domain = 0;
+  std::string security_dir;  // DDS Security of the pool's Bus and evaluator processes (empty: none)
   bool json = false;
 };
 
@@ -181,9 +184,12 @@ void add_montecarlo_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Directory for montecarlo.json, samples.csv and the plots")->required();
   cmd->add_option("--threads", o->threads, "Threads in this process (default: one per core)")->check(CLI::Range(1u, 1024u));
   cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS (default 0: threads in this process)")->check(CLI::Range(0, 256));
-  cmd->add_option("--domain", o->domain, "DDS domain id of the evaluator pool (0 to 232)")->check(CLI::Range(0, 232));
+  auto* evaluators = cmd->get_option("--evaluators");
+  wire::add_domain_option(*cmd, o->domain, "DDS domain id of the evaluator pool");
+  wire::add_security_option(*cmd, o->security_dir)->needs(evaluators);
   cmd->add_flag("--json", o->json, "Print montecarlo.json on stdout as well");
   cmd->callback([o] {
+    wire::use_security_on_domain<InputError>(o->security_dir, o->domain);
     const int status = run_montecarlo(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });

@@ -11,6 +11,7 @@
 #include "campaign.hpp"
 #include "commands.hpp"
 #include "optimize.hpp"
+#include "service_arguments.hpp"
 #include "srlv/core/error.hpp"
 
 namespace srlv::cli {
@@ -29,13 +30,7 @@ const std::atomic<bool>& interrupt_on_signals() {
 
 int run_optimize(const OptimizeOptions& o) {
   const auto& stop = interrupt_on_signals();
-  if (!o.security_dir.empty()) {
-    try {
-      wire::use_security(o.security_dir);  // this process's Bus and its evaluator processes'
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-  }
+  wire::use_security_on_domain<InputError>(o.security_dir, o.domain);  // this process's Bus and its evaluator processes'
   coordinator::CampaignOptions c;
   c.config_path = o.config_path;
   c.out_dir = o.resume_dir.empty() ? o.out_dir : o.resume_dir;
@@ -73,12 +68,12 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Directory for the results");
   cmd->add_option("--resume", o->resume_dir, "Continue the campaign checkpointed in DIR (same config and seed)");
   cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)");
-  cmd->add_option("--domain", o->domain, "DDS domain id of the campaign (0 to 232)")->check(CLI::Range(0, 232));
+  wire::add_domain_option(*cmd, o->domain, "DDS domain id of the campaign");
   add_threads_option(*cmd, o->threads);
   cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
   cmd->add_option("--generations", o->generations, "Generations (overrides optimizer.generations)");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
-  cmd->add_option("--security", o->security_dir, "DDS Security folder (deploy/security/make-security.sh) of the campaign's processes");
+  wire::add_security_option(*cmd, o->security_dir);
   cmd->callback([o] {
     const int status = run_optimize(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);

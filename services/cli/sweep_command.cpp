@@ -2,7 +2,7 @@
 // its expendable twin (common/study/sweep.hpp), in this process: one CSV per sweep, the reuses x
 // total launches grid, gnuplot plots (PNG and SVG) and sweep.json, which --json also prints.
 //
-// srlv sweep --config PROBLEM --out DIR --reoptimize [--parameter P] [--values V,...]: the problem
+// srlv sweep --config PROBLEM --out DIR --reoptimize [--parameter P] [--values V,...] [--security DIR]: the problem
 // re-optimised at each point of one swept cost parameter, and its expendable twin re-optimised too,
 // as a study over the evaluator pool (services/cli/study.hpp, the runner of `srlv study`): the
 // study's tables in DIR, the sweep's CSV, plot and sweep.json from the points' optima.
@@ -22,6 +22,7 @@
 #include "commands.hpp"
 #include "load.hpp"
 #include "optimize.hpp"
+#include "service_arguments.hpp"
 #include "srlv/config/read_cost.hpp"
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/error.hpp"
@@ -41,6 +42,7 @@ struct SweepOptions {
   std::string parameter = "cost.first_stage_reuses";
   std::vector<double> values;  // empty: the in-process sweep's values of the parameter
   StudyOptions study;
+  std::string security_dir;    // DDS Security of the study's Buses and evaluator processes (empty: none)
 };
 
 std::string file_stem(const std::string& parameter) { return parameter.substr(parameter.find('.') + 1); }
@@ -300,13 +302,15 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--evaluators", o->study.evaluators, "--reoptimize: evaluator processes on loopback DDS shared by the campaigns (default: one per core; 0: threads)")
       ->check(CLI::NonNegativeNumber)
       ->needs(reoptimize);
-  cmd->add_option("--domain", o->study.domain, "--reoptimize: DDS domain id")->check(CLI::Range(0, 232))->needs(reoptimize);
+  wire::add_domain_option(*cmd, o->study.domain, "--reoptimize: DDS domain id")->needs(reoptimize);
+  wire::add_security_option(*cmd, o->security_dir)->needs(reoptimize);
   add_threads_option(*cmd, o->study.threads)->needs(reoptimize);
   cmd->add_option("--generations", o->study.generations, "--reoptimize: generations of every campaign (overrides the config's)")
       ->check(CLI::PositiveNumber)
       ->needs(reoptimize);
   cmd->add_flag("--quiet", o->study.quiet, "--reoptimize: no progress view")->needs(reoptimize);
   cmd->callback([o] {
+    wire::use_security_on_domain<InputError>(o->security_dir, o->study.domain);
     const int status = o->reoptimize ? run_reoptimized_sweep(*o) : run_sweep(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });

@@ -1,7 +1,9 @@
 #pragma once
 // The command-line edge shared by the DDS executables (srlv-coordinator, srlv-evaluator,
-// srlv-monitor): the --domain and --security options, and a parse that makes bad arguments bad
-// input (exit status 2, as in srlv) and turns DDS Security on before any Bus exists.
+// srlv-monitor) and the srlv commands that start evaluator processes (optimize, study, sweep
+// --reoptimize, montecarlo --evaluators): the --domain and --security options, and a parse that
+// makes bad arguments bad input (exit status 2, as in srlv) and turns DDS Security on before any
+// Bus exists.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -13,19 +15,49 @@
 
 namespace srlv::wire {
 
-inline void add_domain_option(CLI::App& app, int& domain) {
-  app.add_option("--domain", domain, "DDS domain id (0 to 232)")->check(CLI::Range(0, 232));
+// The largest domain id DDSI-RTPS's default port mapping puts on UDP ports (7400 + 250 x domain plus
+// the unicast offsets stays below 65536).
+inline constexpr int kMaxDomain = 232;
+// The largest domain id a secured participant can join: Cyclone DDS's governance and permissions
+// parsers refuse a domain id above 230 (access_control_parser.c, whatever the documents say), so
+// deploy/security/make-security.sh grants domains 0 to 230.
+inline constexpr int kMaxSecuredDomain = 230;
+
+inline CLI::Option* add_domain_option(CLI::App& app, int& domain, const std::string& what = "DDS domain id") {
+  return app.add_option("--domain", domain, what + " (0 to " + std::to_string(kMaxDomain) + "; with --security 0 to " + std::to_string(kMaxSecuredDomain) + ")")
+      ->check(CLI::Range(0, kMaxDomain));
 }
 
-inline void add_security_option(CLI::App& app, std::string& security_dir) {
-  app.add_option("--security", security_dir, "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed");
+inline CLI::Option* add_security_option(CLI::App& app, std::string& security_dir) {
+  return app.add_option("--security", security_dir,
+                        "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed; evaluator processes "
+                        "started here get it too");
 }
 
-// Parses; on success applies the security folder and returns nothing, otherwise the exit status.
+// Turns DDS Security on for every Bus this process creates on `domain`, and for the evaluator
+// processes it starts (nothing when `security_dir` is empty). Bad input is thrown as BadInput (srlv's
+// commands: srlv::InputError, exit 2): a file of the folder missing, or a domain that Cyclone DDS
+// cannot secure.
+template <class BadInput = std::invalid_argument>
+void use_security_on_domain(const std::string& security_dir, int domain) {
+  if (security_dir.empty()) return;
+  if (domain > kMaxSecuredDomain)
+    throw BadInput("--domain " + std::to_string(domain) + " with --security: Cyclone DDS secures domains 0 to " + std::to_string(kMaxSecuredDomain) +
+                   " only (its governance parser refuses a larger id); choose one of those");
+  try {
+    use_security(security_dir);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+}
+
+// Parses; on success applies the security folder (on the --domain given, if the app has one) and
+// returns nothing, otherwise the exit status.
 inline std::optional<int> parse_service_arguments(CLI::App& app, int argc, char** argv, const std::string& security_dir, const std::string& name) {
   try {
     app.parse(argc, argv);
-    if (!security_dir.empty()) use_security(security_dir);
+    const CLI::Option* domain = app.get_option_no_throw("--domain");
+    use_security_on_domain(security_dir, domain && domain->count() > 0 ? domain->as<int>() : 0);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
   } catch (const std::invalid_argument& e) {

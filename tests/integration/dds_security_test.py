@@ -8,11 +8,19 @@ without credentials (hostile_peer blind) that sends a fake Problem and forged Re
   and the evaluator sees no second problem;
 - the control, the same attack without security: the forged samples are delivered (the coordinator
   logs them dropped or rejected, the evaluator sees the second problem), so the secured run's
-  silence is the security's doing, not an attack that never reached anyone.
-Usage: dds_security_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR"""
-import json, os, random, re, subprocess, sys, tempfile, time
+  silence is the security's doing, not an attack that never reached anyone;
+- the srlv commands that start evaluator processes (study, sweep --reoptimize, montecarlo
+  --evaluators) with --security: every evaluator process they start gets --security (its command
+  line), and the run completes, which a secured evaluator can only do with a secured coordinator
+  (the governance admits no unauthenticated participant); the secured study ranks its variants as
+  the same study without security (same config and seed: the same campaigns, DESIGN.md), the secured
+  Monte Carlo gives the samples of the threads;
+- bad input, exit 2 with the reason: a security folder without its files, and --domain 231 or 232
+  with --security (Cyclone's governance parser refuses a domain id above 230) for every executable.
+Usage: dds_security_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR SRLV"""
+import csv, json, os, random, re, subprocess, sys, tempfile, time
 
-coordinator, evaluator, hostile, examples, deploy = sys.argv[1:6]
+coordinator, evaluator, hostile, examples, deploy, srlv = sys.argv[1:7]
 env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
 failures = []
 work = tempfile.mkdtemp(prefix='dds-security-')
@@ -32,7 +40,7 @@ problem = os.path.join(work, 'problem.pbtxt')
 open(problem, 'w').write(base)
 fake = os.path.join(work, 'fake.pbtxt')
 open(fake, 'w').write(re.sub(r'payload_mass_kg: *[0-9.eE+-]+', 'payload_mass_kg: 5000', base))
-domains = random.sample(range(20, 220), 3)
+domains = random.sample(range(20, 220), 7)
 
 def generations_written(out):
     try:
@@ -92,6 +100,95 @@ for name, result in [('secured, attacked', secured), ('open, attacked', control)
         check(result['design_vector'] == reference['design_vector'], f'{name}: a different optimum than undisturbed')
         check(result['fitness'] == reference['fitness'], f'{name}: fitness {result["fitness"]}, undisturbed {reference["fitness"]}')
 print(f'secured: delivered {got}; open: delivered {got_open}')
+
+def run_watching(args, timeout=240):
+    """Runs an srlv command; returns its result and the command lines of the evaluator processes it started."""
+    p = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    seen = {}
+    until = time.time() + timeout
+    while p.poll() is None and time.time() < until:
+        children = subprocess.run(['pgrep', '-P', str(p.pid), '-f', 'srlv-evaluator'], capture_output=True, text=True).stdout.split()
+        for child in children:
+            try:
+                seen.setdefault(child, open(f'/proc/{child}/cmdline').read().split('\0'))
+            except OSError:
+                pass
+        time.sleep(0.02)
+    if p.poll() is None:
+        p.kill()
+        check(False, f'{args[1]}: hung')
+    out, err = p.communicate()
+    return subprocess.CompletedProcess(args, p.returncode, out, err), list(seen.values())
+
+def all_secured(name, children, count):
+    check(len(children) == count, f'{name}: {len(children)} evaluator processes seen, not {count}')
+    for words in children:
+        check('--security' in words and words[words.index('--security') + 1] == security, f'{name}: an evaluator without --security: {words}')
+
+# srlv study --security: a two-variant study (RTLS and its expendable twin) at a budget of seconds
+# over 2 evaluator processes, secured and not, each on its own domain.
+study_base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 5 generations: 8 seed: 3 migration_interval: 4 }',
+                    open(problem).read(), count=1)
+open(os.path.join(work, 'study_base.pbtxt'), 'w').write(study_base)
+study = os.path.join(work, 'study.pbtxt')
+open(study, 'w').write('name: "reuse"\nbase: "study_base.pbtxt"\n'
+                       'axis { name: "reuse" level { name: "rtls" } level { name: "exp" set { path: "reuse.mode" value: "EXPENDABLE" } } }\n')
+def ranking(out):
+    return [(row['rank'], row['name'], row['price_per_flight'], row['orbit_reached'], row['landed']) for row in csv.DictReader(open(os.path.join(out, 'study.csv')))]
+study_runs = {}
+for name, sec in [('study-secured', ['--security', security]), ('study-open', [])]:
+    out = os.path.join(work, name)
+    r, children = run_watching([srlv, 'study', '--config', study, '--out', out, '--evaluators', '2', '--domain', str(domains.pop()), '--quiet'] + sec)
+    check(r.returncode == 0, f'{name}: exit {r.returncode}: {r.stderr[-400:]}')
+    if sec:
+        all_secured(name, children, 2)
+    study_runs[name] = ranking(out) if r.returncode == 0 else None
+check(study_runs['study-secured'] is not None and len(study_runs['study-secured']) == 2, f'secured study: rows {study_runs["study-secured"]}')
+check(study_runs['study-secured'] == study_runs['study-open'], f'the secured study ranks {study_runs["study-secured"]}, without security {study_runs["study-open"]}')
+
+# srlv sweep --reoptimize --security: two points and the twin, re-optimised over 1 secured evaluator.
+out = os.path.join(work, 'sweep-secured')
+r, children = run_watching([srlv, 'sweep', '--config', os.path.join(work, 'study_base.pbtxt'), '--out', out, '--reoptimize', '--values', '2,10',
+                            '--evaluators', '1', '--domain', str(domains.pop()), '--quiet', '--security', security])
+check(r.returncode == 0 and os.path.exists(os.path.join(out, 'sweep.json')), f'sweep --reoptimize --security: exit {r.returncode}: {r.stderr[-400:]}')
+all_secured('sweep --reoptimize --security', children, 1)
+
+# srlv montecarlo --evaluators --security: the samples of the threads (sample i depends on the seed and i alone).
+design = os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')
+mc = {}
+for name, extra in [('mc-threads', ['--threads', '1']), ('mc-secured', ['--evaluators', '1', '--domain', str(domains.pop()), '--security', security])]:
+    out = os.path.join(work, name)
+    r, children = run_watching([srlv, 'montecarlo', '--config', design, '--samples', '40', '--seed', '5', '--out', out] + extra)
+    check(r.returncode == 0, f'{name}: exit {r.returncode}: {r.stderr[-400:]}')
+    if name == 'mc-secured':
+        all_secured(name, children, 1)
+    mc[name] = open(os.path.join(out, 'samples.csv')).read() if r.returncode == 0 else None
+check(mc['mc-secured'] is not None and mc['mc-secured'] == mc['mc-threads'], 'montecarlo --evaluators --security: samples.csv differs from the threads\'')
+
+# Bad input: exit 2 before any work, with the reason. A folder without the material:
+empty = os.path.join(work, 'no-material')
+os.makedirs(empty)
+bad_folder = [[srlv, 'study', '--config', study, '--out', os.path.join(work, 'bad-study'), '--security', empty],
+              [srlv, 'optimize', '--config', problem, '--out', os.path.join(work, 'bad-optimize'), '--security', empty],
+              [srlv, 'montecarlo', '--config', design, '--samples', '2', '--seed', '1', '--out', os.path.join(work, 'bad-mc'), '--evaluators', '1', '--security', empty]]
+for args in bad_folder:
+    r = subprocess.run(args, env=env, capture_output=True, text=True, timeout=60)
+    check(r.returncode == 2 and f'--security {empty}: no ca.pem' in r.stderr, f'{args[1]} --security without material: exit {r.returncode}, {r.stderr!r}')
+# and --domain 231 or 232 with --security: Cyclone DDS secures domains 0 to 230 only (make-security.sh's grants).
+for d in ['231', '232']:
+    for args in [[srlv, 'study', '--config', study, '--out', os.path.join(work, 'bad-study')],
+                 [srlv, 'optimize', '--config', problem, '--out', os.path.join(work, 'bad-optimize')],
+                 [srlv, 'sweep', '--config', problem, '--out', os.path.join(work, 'bad-sweep'), '--reoptimize'],
+                 [srlv, 'montecarlo', '--config', design, '--samples', '2', '--seed', '1', '--out', os.path.join(work, 'bad-mc'), '--evaluators', '1'],
+                 [coordinator, '--config', problem, '--out', os.path.join(work, 'bad-coordinator'), '--campaign', 'bad'],
+                 [evaluator, '--campaign', 'bad']]:
+        r = subprocess.run(args + ['--domain', d, '--security', security], env=env, capture_output=True, text=True, timeout=60)
+        check(r.returncode == 2 and f'--domain {d} with --security' in r.stderr and '0 to 230' in r.stderr,
+              f'{os.path.basename(args[0])} {args[1]} --domain {d} --security: exit {r.returncode}, {r.stderr[-300:]!r}')
+    # Without --security the domain is valid (the port mapping's last, DDSI-RTPS): only the pair is refused.
+    r = subprocess.run([srlv, 'study', '--config', study, '--out', os.path.join(work, 'dry-' + d), '--domain', d, '--dry-run'], env=env,
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode == 0, f'srlv study --domain {d} without --security: exit {r.returncode}, {r.stderr[-300:]!r}')
 for f in failures:
     print('FAIL:', f)
 print(f'{len(failures)} failure(s)')
