@@ -7,6 +7,8 @@ target_include_directories(srlv_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 srlv_add_test(unit_core SOURCES unit/core_test.cpp DEPENDS srlv_core LABELS unit)
 srlv_add_test(unit_propellants SOURCES unit/propellants_test.cpp DEPENDS srlv_propellants LABELS unit)
 srlv_add_test(unit_propulsion SOURCES unit/propulsion_test.cpp DEPENDS srlv_propulsion LABELS unit)
+srlv_add_test(unit_nozzle_flow SOURCES unit/nozzle_flow_test.cpp DEPENDS srlv_config LABELS unit)
+target_compile_definitions(unit_nozzle_flow PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 srlv_add_test(unit_structures SOURCES unit/structures_test.cpp DEPENDS srlv_structures LABELS unit)
 srlv_add_test(unit_vehicle SOURCES unit/vehicle_test.cpp DEPENDS srlv_vehicle LABELS unit)
 srlv_add_test(unit_config SOURCES unit/config_test.cpp unit/config_ranges_test.cpp DEPENDS srlv_config LABELS unit)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "srlv/core/constants.hpp"
+#include "srlv/propulsion/nozzle_separation.hpp"
 #include "text_table.hpp"
 
 namespace srlv::cli {
@@ -13,13 +14,13 @@ constexpr double kSeaLevelPressure_Pa = 101325.0;
 
 const char* kind_name(StageKind k) { return k == StageKind::solid ? "SOLID" : "LIQUID"; }
 
-// Summerfield's criterion of flow separation: the flow leaves the wall of an overexpanded nozzle once
-// the exit pressure falls below about 0.4 of the ambient (Sutton and Biblarz, Rocket Propulsion
-// Elements, section 3.3: 0.25 to 0.4). A nozzle that separates at sea level, or whose ideal thrust
-// there is not positive (a vacuum engine: -8 kN), has no sea-level thrust or Isp to report.
-constexpr double kSummerfieldSeparationRatio = 0.4;
+// A nozzle whose flow separates at sea level (Summerfield's criterion, thrust_at_ambient with its
+// default ratio: the exit pressure below 0.4 of the ambient), or whose thrust there is not positive,
+// has no sea-level thrust or Isp to report (a vacuum engine's Eq. 3.10 gave -8 kN): its engine would
+// not be run there. A nozzle that does not separate has Eq. 3.10's thrust and Isp.
 bool operable_at_sea_level(const Stage& s) {
-  return s.design.exit_pressure_Pa >= kSummerfieldSeparationRatio * kSeaLevelPressure_Pa && s.thrust_N(kSeaLevelPressure_Pa) > 0;
+  const auto sea_level = thrust_at_ambient(s.engine, kSeaLevelPressure_Pa);
+  return !sea_level.separated && sea_level.thrust_N > 0;
 }
 nlohmann::json at_sea_level(const Stage& s, double value) { return operable_at_sea_level(s) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 

@@ -121,6 +121,7 @@ constexpr FieldRange kRanges[] = {
     {"Flight.relative_tolerance", 1e-14, 1e-2, false, kOpen, "an integrator tolerance"},
     {"Flight.grid_fin_axial_coefficient", 0, 10, false, false, "a force coefficient (Falcon 9's fins: about 1)"},
     {"Flight.retro_propulsion_drag_floor", 0, 1, false, false, "a fraction of the drag"},
+    {"Flight.separation_pressure_ratio", 0, 1, kOpen, kOpen, "a ratio of pressures (Summerfield: 0.4; Sutton and Biblarz: 0.25 to 0.4)"},
 
     {"Optimizer.islands", 1, 256, false, false, "a campaign budget"},
     {"Optimizer.population", 5, 10000, false, false, "DE needs 5 members; a campaign budget"},

@@ -116,6 +116,12 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
     s.relative_tolerance = fl.relative_tolerance();
   }
   s.earth.use_j2 = fl.use_j2();
+  s.nozzle_flow.thrust = fl.overexpanded_thrust() == Flight::THESIS ? OverexpandedThrust::thesis : OverexpandedThrust::separated_flow;
+  if (fl.has_separation_pressure_ratio()) {
+    if (!(fl.separation_pressure_ratio() > 0 && fl.separation_pressure_ratio() < 1))
+      doc.fail({{"flight"}, {"separation_pressure_ratio"}}, "must be in (0, 1)");
+    s.nozzle_flow.separation_pressure_ratio = fl.separation_pressure_ratio();
+  }
   m.ascent = read_limits(doc, fl.ascent(), m.ascent, "ascent");
   m.meco_altitude_above_downrange =
       fl.ascent().has_meco_altitude_above_downrange() ? fl.ascent().meco_altitude_above_downrange() : design.reuse.mode == ::srlv::ReuseMode::rtls;

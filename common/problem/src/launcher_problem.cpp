@@ -9,6 +9,7 @@
 #include "srlv/config/read_flight.hpp"
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/constants.hpp"
+#include "srlv/propulsion/nozzle_separation.hpp"
 
 namespace srlv::problem {
 
@@ -101,9 +102,13 @@ Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
   const auto built = build_vehicle(design, p_->propellants, p_->constants);
   if (!built.feasible()) return infeasible(built.reason());
   const Vehicle& v = built.value();
-  // Vehicle constraints: lift-off thrust above weight; LH2 expansion ratios within the engine relations' range.
+  // Vehicle constraints: lift-off thrust above weight (at sea level, with the flight's nozzle flow:
+  // a nozzle that separates there has its separated thrust); LH2 expansion ratios within the engine
+  // relations' range.
   constexpr double kSeaLevelPressure_Pa = 101325.0;
-  if (v.stages.front().thrust_N(kSeaLevelPressure_Pa) <= v.gtow_kg * kStandardGravity_mps2) return infeasible("lift-off thrust below weight");
+  const Stage& first = v.stages.front();
+  const double lift_off_thrust_N = first.design.engines * thrust_at_ambient(first.engine, kSeaLevelPressure_Pa, 1.0, flight.settings.nozzle_flow).thrust_N;
+  if (lift_off_thrust_N <= v.gtow_kg * kStandardGravity_mps2) return infeasible("lift-off thrust below weight");
   for (std::size_t k = 0; k < v.stages.size(); ++k)
     if (v.stages[k].design.propellant == "LOX_LH2" && v.stages[k].engine.expansion_ratio > s.max_lh2_expansion_ratio)
       return infeasible(fmt::format("stage {}: LH2 expansion ratio {:.0f} above {:.0f}", k + 1, v.stages[k].engine.expansion_ratio,

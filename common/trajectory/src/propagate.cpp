@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "srlv/core/constants.hpp"
+#include "srlv/propulsion/nozzle_separation.hpp"
 
 namespace srlv {
 namespace {
@@ -238,9 +239,8 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   if (p.engines > 0 && m > p.min_mass_kg) {
     const auto& e = *p.engine;
     // Throttling scales the chamber pressure, so the momentum and exit-pressure thrust and the mass
-    // flow; the ambient term stays (Eq. 3.10).
-    const double per_engine = p.throttle * e.thrust_vac_N - e.correction * e.exit_area_m2 * c.air.pressure_Pa;
-    c.thrust_N = p.engines * std::max(0.0, per_engine);
+    // flow; the ambient term stays (Eq. 3.10); an overexpanded nozzle separates (thrust_at_ambient).
+    c.thrust_N = p.engines * thrust_at_ambient(e, c.air.pressure_Pa, p.throttle, ctx.settings.nozzle_flow).thrust_N;
     c.mass_flow_kgps = p.throttle * p.engines * e.mass_flow_kgps;
   }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "srlv/environment/earth.hpp"
+#include "srlv/propulsion/nozzle_separation.hpp"
 #include "srlv/trajectory/orbit.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 
@@ -106,6 +107,9 @@ struct FlightSettings {
   double absolute_tolerance_mass_kg = 1e-3;
   bool record_history = false;
   bool stop_at_first_violation = false;
+  // The thrust of an overexpanded nozzle in every burn (config `flight.overexpanded_thrust`,
+  // `flight.separation_pressure_ratio`): by default the separated flow's (thrust_at_ambient).
+  NozzleFlowModel nozzle_flow;
 };
 
 // Landing requirements of the thesis, REQ-TR-004..006 (Table 2.2).
