@@ -10,7 +10,8 @@
 // candidate vector a sample, each result its case, price, GTOW and landing). When only cost parameters (and
 // CERs) are sampled the vehicle is built and flown once and each sample is re-priced; otherwise each
 // sample's vehicle is built and flown. DIR receives montecarlo.json (which --json prints),
-// samples.csv, the histograms with their fitted normal and the running means (gnuplot, PNG and SVG).
+// samples.csv, the histograms with their fitted normal and the running means (gnuplot, PNG and SVG)
+// and version.txt.
 #include <fmt/format.h>
 
 #include <google/protobuf/text_format.h>
@@ -31,6 +32,7 @@
 #include "campaign_evaluators.hpp"
 #include "service_arguments.hpp"
 #include "srlv/core/error.hpp"
+#include "version.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
 
 namespace srlv::cli {
@@ -130,6 +132,7 @@ int run_montecarlo(const MonteCarloOptions& o) {
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
+  write_version_file(dir);
   const nlohmann::json json = {{"config", o.config_path},
                                {"samples", report.samples},
                                {"seed", o.seed},

@@ -1,7 +1,8 @@
 // srlv sensitivity --config DESIGN --out DIR [--json]: one-at-a-time sensitivity of a fixed design's
 // GTOW and price per flight (issue 12, the thesis's section 8.1) and the CER bounds (Eq. 8.1-8.2:
 // every CER estimate at exp(+-SE), the engines' alone, then all at once). DIR receives
-// sensitivity.json (which --json prints too), sensitivity.csv and the tornado chart (PNG, SVG).
+// sensitivity.json (which --json prints too), sensitivity.csv, the tornado chart (PNG, SVG) and
+// version.txt.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/cost/money.hpp"
 #include "uncertainty.hpp"
+#include "version.hpp"
 
 namespace srlv::cli {
 namespace {
@@ -168,6 +170,7 @@ int run_sensitivity(const SensitivityOptions& o) {
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
+  write_version_file(dir);
   std::ofstream(dir / "sensitivity.json") << json.dump(2) << '\n';
   {
     std::ofstream csv(dir / "sensitivity.csv");

@@ -1,12 +1,13 @@
 // srlv simulate --config FILE [--json] [--out DIR]: flies the design to orbit and, when reusable,
 // its first stage back; DIR receives the time histories (one CSV per stage and phase), flight.json
-// and the config flown (config.pbtxt), so that `srlv report DIR` has the whole flight.
+// and the config flown (config.pbtxt), so that `srlv report DIR` has the whole flight, and version.txt.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
 #include "flight_report.hpp"
+#include "version.hpp"
 
 namespace srlv::cli {
 namespace {
@@ -21,6 +22,7 @@ int run_simulate(const ConfigCommandOptions& options) {
   if (!options.out_dir.empty()) {
     const std::filesystem::path dir(options.out_dir);
     std::ofstream(dir / "flight.json") << flight_json(*flight).dump(2) << '\n';
+    write_version_file(dir);
     if (std::filesystem::absolute(options.config_path) != std::filesystem::absolute(dir / "config.pbtxt"))
       std::filesystem::copy_file(options.config_path, dir / "config.pbtxt", std::filesystem::copy_options::overwrite_existing);
   }

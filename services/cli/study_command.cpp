@@ -2,8 +2,9 @@
 // campaigns of a study file (idl/srlv/study.proto, common/study/study.hpp), several at once over one
 // pool of evaluator processes (each campaign in its own DDS partition) or over threads, each with
 // its checkpoint, then the comparison tables: study.csv, study.json, study.md. DIR/variants/NAME
-// holds every variant's problem and its full results folder, as `srlv optimize` writes it.
-// --security: every Bus of the study and its evaluator processes use DDS Security.
+// holds every variant's problem and its full results folder, as `srlv optimize` writes it; DIR's
+// version.txt names the build. --security: every Bus of the study and its evaluator processes use
+// DDS Security.
 #include <fmt/format.h>
 #include <google/protobuf/text_format.h>
 #include <unistd.h>
@@ -29,6 +30,7 @@
 #include "srlv/core/error.hpp"
 #include "srlv/study/study.hpp"
 #include "study.hpp"
+#include "version.hpp"
 
 namespace srlv::cli {
 namespace {
@@ -246,6 +248,7 @@ int run_study(const StudyOptions& o, const StudySource& source) {
     throw config::ConfigError(source.file, 0, "--resume", "the study in " + out.string() + " is another study");
   fs::create_directories(out / "variants");
   if (!resume) std::ofstream(out / "study.pbtxt") << study_text;
+  write_version_file(out);
   const auto generations = o.generations ? o.generations : plan.generations;
 
   // Each variant's problem as a config file of its own, and its campaign, checked before any runs.

@@ -1,6 +1,7 @@
 // srlv sweep --config DESIGN --out DIR [--json]: re-pricing sweeps of a fixed reusable design against
 // its expendable twin (common/study/sweep.hpp), in this process: one CSV per sweep, the reuses x
-// total launches grid, gnuplot plots (PNG and SVG) and sweep.json, which --json also prints.
+// total launches grid, gnuplot plots (PNG and SVG), sweep.json, which --json also prints, and
+// version.txt.
 //
 // srlv sweep --config PROBLEM --out DIR --reoptimize [--parameter P] [--values V,...] [--security DIR]: the problem
 // re-optimised at each point of one swept cost parameter, and its expendable twin re-optimised too,
@@ -28,6 +29,7 @@
 #include "srlv/core/error.hpp"
 #include "srlv/study/sweep.hpp"
 #include "study.hpp"
+#include "version.hpp"
 
 namespace srlv::cli {
 namespace {
@@ -138,6 +140,7 @@ std::string gnuplot_script(const study::SweepReport& r) {
 // sweep.json, the CSVs, the grid's heat-map cells, the gnuplot script and its plots, in `dir`.
 nlohmann::json write_outputs(const study::SweepReport& report, const fs::path& dir) {
   fs::create_directories(dir);
+  write_version_file(dir);
   const auto json = sweep_json(report);
   std::ofstream(dir / "sweep.json") << json.dump(2) << '\n';
   write_csvs(report, dir);

@@ -1,7 +1,18 @@
 #include "version.hpp"
 
+#include <fstream>
+#include <stdexcept>
+
 namespace srlv::cli {
 
 std::string version_text() { return std::string("srlv ") + SRLV_VERSION + " (git " + SRLV_GIT_COMMIT + ")"; }
+
+void write_version_file(const std::filesystem::path& dir) {
+  const auto path = dir / "version.txt";
+  std::ofstream out(path, std::ios::trunc);
+  out << version_text() << '\n';
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
 
 }  // namespace srlv::cli

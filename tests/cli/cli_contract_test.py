@@ -94,6 +94,31 @@ with tempfile.TemporaryDirectory() as out_dir:
         r = run('simulate', '--config', os.path.join(out_dir, 'optimum.pbtxt'), '--json')
         check(r.returncode == 0, f'simulate of optimum.pbtxt exited {r.returncode}: {r.stderr[-300:]}')
 
+# Every results folder a command writes names the build that wrote it: version.txt holds what
+# `srlv --version` prints (issue 14, section 5), for simulate, sweep, sensitivity, montecarlo and
+# study (a campaign's folder, optimize's, is checked by tests/integration/lifecycle_test.py).
+version = run('--version')
+check(version.returncode == 0 and re.match(r'srlv \d+\.\d+\.\d+ \(git \w+\)\n$', version.stdout), f'srlv --version: {version.stdout!r}')
+design = os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')
+with tempfile.TemporaryDirectory() as work:
+    study = os.path.join(work, 'study.pbtxt')
+    open(study, "w").write(f'base: "{os.path.abspath(os.path.join(examples, "reference_500kg_rp1.pbtxt"))}"\n'
+                           'set { path: "optimizer.islands" value: "1" } set { path: "optimizer.population" value: "5" }\n'
+                           'set { path: "reuse_optimizer.memory_size" value: "4" } set { path: "reuse_optimizer.improvisations" value: "8" }\n'
+                           'variant { name: "rtls" } variant { name: "exp" set { path: "reuse.mode" value: "EXPENDABLE" } }\n')
+    commands = {'simulate': ['simulate', '--config', design],
+                'sweep': ['sweep', '--config', design],
+                'sensitivity': ['sensitivity', '--config', design],
+                'montecarlo': ['montecarlo', '--config', design, '--samples', '4', '--seed', '1'],
+                'study': ['study', '--config', study, '--evaluators', '0', '--generations', '2', '--quiet']}
+    for name, args in commands.items():
+        out_dir = os.path.join(work, name)
+        r = run(*args, '--out', out_dir)
+        check(r.returncode == 0, f'{name} --out exited {r.returncode}: {r.stderr[-300:]}')
+        path = os.path.join(out_dir, 'version.txt')
+        check(os.path.exists(path) and open(path).read() == version.stdout,
+              f'{name} --out: version.txt {open(path).read() if os.path.exists(path) else "missing"!r}, srlv --version {version.stdout!r}')
+
 # Bad configs: exit status 2, the file, the line and the field in the message.
 cases = [  # file, line, field
     ('bad_unknown_field.pbtxt', 3, 'no_such_field'),
