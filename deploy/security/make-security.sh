@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # DDS Security material for an srlv campaign (issue 14): a CA, one identity per role and the signed
 # governance and permissions documents, in DIR, for `--security DIR` of srlv-coordinator,
-# srlv-evaluator, srlv-monitor and srlv optimize (each process takes the identity of its role).
+# srlv-evaluator, srlv-monitor, srlv optimize, srlv study, srlv sweep --reoptimize and srlv
+# montecarlo --evaluators (each process takes the identity of its role).
 #   DIR/ca.pem, ca_key.pem                 the identity and permissions CA (keep ca_key.pem off the nodes)
 #   DIR/<role>.pem, <role>_key.pem        role = coordinator, evaluator, monitor (CN=srlv-<role>,O=srlv)
 #   DIR/governance.p7s, permissions.p7s   signed by the CA (the .xml beside them is what was signed)
@@ -10,7 +11,9 @@
 # authentication code). Permissions: every role (coordinator, evaluator, monitor) may publish and
 # subscribe the srlv topics. (Narrower grants per role, e.g. Problems from the coordinator only,
 # were refused by Cyclone 0.10.2 at topic creation, "Not Allowed By Security": each process creates
-# all five topics.) Domains 0-230: Cyclone's governance parser refuses a larger id.
+# all five topics.) Domains 0-230: Cyclone's governance parser refuses a larger id (a document
+# granting 0-232 is not parsed at all), so every executable refuses --domain 231 or 232 with
+# --security (services/wire/service_arguments.hpp).
 # Usage: make-security.sh DIR [DAYS]   (openssl; RSA-2048 keys; valid DAYS days, default 3650)
 set -euo pipefail
 dir=${1:?usage: make-security.sh DIR [DAYS]}
