@@ -65,6 +65,10 @@ if(SRLV_BUILD_BENCHMARKS)
   target_link_libraries(bench_flight PRIVATE srlv_validation benchmark::benchmark srlv_warnings)
   add_executable(bench_sweep benchmarks/bench_sweep.cpp)
   target_link_libraries(bench_sweep PRIVATE srlv_study srlv_config benchmark::benchmark srlv_warnings)
+  add_executable(bench_dds_throughput benchmarks/bench_dds_throughput.cpp)
+  target_link_libraries(bench_dds_throughput PRIVATE srlv_coordinator benchmark::benchmark srlv_warnings)
+  target_compile_definitions(bench_dds_throughput PRIVATE SRLV_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy" SRLV_EVALUATOR="$<TARGET_FILE:srlv-evaluator>")
+  add_dependencies(bench_dds_throughput srlv-evaluator)
   add_executable(bench_uncertainty benchmarks/bench_uncertainty.cpp)
   target_link_libraries(bench_uncertainty PRIVATE srlv_uncertainty_commands benchmark::benchmark srlv_warnings)
   target_compile_definitions(bench_uncertainty PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -115,6 +119,11 @@ add_test(NAME integration_lifecycle
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/lifecycle_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples
                  ${PROJECT_SOURCE_DIR}/deploy ${PROJECT_SOURCE_DIR}/idl)
 set_tests_properties(integration_lifecycle PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+# Bounded memory (issue 14): 20 000 generations against a null evaluator, RSS within 4 MB after warm-up.
+add_test(NAME integration_memory
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/memory_test.py $<TARGET_FILE:srlv-coordinator>
+                 $<TARGET_FILE:srlv-evaluator> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(integration_memory PROPERTIES LABELS "integration;fault" TIMEOUT 450)
 # A deterministic fuzz sample of the config reader (issue 14): exit 0 or 2, never a crash or a hang.
 add_test(NAME cli_config_fuzz
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_fuzz_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)

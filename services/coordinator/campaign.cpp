@@ -491,7 +491,19 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   google::protobuf::TextFormat::PrintToString(optimum, &text);
   write_text(out / "optimum.pbtxt", "# The optimum of " + o.command + " --config " + o.config_path + ", every parameter fixed.\n" + text);
   const std::string optimum_path = (out / "optimum.pbtxt").string();
-  const auto priced = cli::price_config(optimum_path);
+  // The optimum of a campaign without a buildable design (every candidate infeasible) may break a
+  // rule of a fixed design (a nozzle wider than its interstage, say): that is the campaign's result,
+  // reported with its reason, not an error in the user's config.
+  std::string unbuildable;
+  const auto unless_unbuildable = [&](const auto& read) -> decltype(read()) {
+    try {
+      return read();
+    } catch (const config::ConfigError& e) {
+      unbuildable = fmt::format("the optimum is not a buildable design: {}", e.what());
+      return {};
+    }
+  };
+  const auto priced = unless_unbuildable([&] { return cli::price_config(optimum_path); });
   nlohmann::json result = {{"fitness", best.f.objectives},
                            {"violation", best.f.violation},
                            {"fitness_case", static_cast<int>(best_eval.fitness_case)},
@@ -520,7 +532,9 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
     write_text(out / "cost.json", json.dump(2));
   }
   std::string reason;
-  const auto flight = cli::fly_config(optimum_path, (out / "flight").string(), &reason);
+  const auto flight = unbuildable.empty() ? unless_unbuildable([&] { return cli::fly_config(optimum_path, (out / "flight").string(), &reason); })
+                                          : std::nullopt;
+  if (!unbuildable.empty()) result["reason"] = best_eval.reason.empty() ? unbuildable : best_eval.reason + "; " + unbuildable;
   if (flight) {
     write_text(out / "flight.txt", cli::flight_text(*flight));
     write_text(out / "flight.json", cli::flight_json(*flight).dump(2));

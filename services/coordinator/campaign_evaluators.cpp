@@ -326,7 +326,8 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   return out;
 }
 
-EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns) {
+EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns,
+                                       const std::vector<std::string>& extra) {
   const pid_t parent = getpid();
   const std::string d = std::to_string(domain);
   // The command line, made before fork (the child only execs).
@@ -334,6 +335,7 @@ EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count,
   for (const auto& c : campaigns) words.insert(words.end(), {"--campaign", c});
   words.insert(words.end(), {"--domain", d, "--threads", "1"});
   if (!wire::security_dir().empty()) words.insert(words.end(), {"--security", wire::security_dir()});  // with the evaluator's identity
+  words.insert(words.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);

@@ -112,8 +112,10 @@ class EvaluatorProcesses {
  public:
   EvaluatorProcesses(const std::string& executable, int count, int domain, const std::string& campaign)
       : EvaluatorProcesses(executable, count, domain, std::vector<std::string>{campaign}) {}
-  // Each serving every campaign of the list (a study's pool: one partition each).
-  EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns);
+  // Each serving every campaign of the list (a study's pool: one partition each), with `extra`
+  // arguments after the standard ones (the throughput benchmark's --null).
+  EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns,
+                     const std::vector<std::string>& extra = {});
   ~EvaluatorProcesses();
   const std::vector<pid_t>& pids() const { return pids_; }
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));  // idempotent
