@@ -6,9 +6,9 @@
 // sea level (-8 kN). A real overexpanded nozzle does not: once the wall pressure falls below about
 // 0.4 of the ambient the boundary layer cannot stand the adverse pressure rise, the flow leaves the
 // wall at the station where the wall pressure is k p_a, and the wall downstream carries about the
-// ambient pressure (Summerfield's criterion; Sutton and Biblarz, Rocket Propulsion Elements, 7th ed.,
-// section 3.3, Fig. 3-9: k about 0.25 to 0.4). The thrust is then that of the nozzle cut at the
-// separation station, above the ideal overexpanded thrust.
+// ambient pressure (Summerfield's criterion; Sutton and Biblarz, Rocket Propulsion Elements, section
+// 3.3: k about 0.25 to 0.4). The thrust is then that of the nozzle cut at the separation station,
+// above the ideal overexpanded thrust.
 //
 // The flow upstream of the separation is the ideal isentropic expansion of the chamber gas (its CEA
 // gamma, as ideal_rocket). The station follows from the pressure in closed form: the isentropic
