@@ -126,13 +126,16 @@ def all_secured(name, children, count):
         check('--security' in words and words[words.index('--security') + 1] == security, f'{name}: an evaluator without --security: {words}')
 
 # srlv study --security: a two-variant study (RTLS and its expendable twin) at a budget of seconds
-# over 2 evaluator processes, secured and not, each on its own domain.
+# over 2 evaluator processes, secured and not, each on its own domain. The expendable one, first and
+# of one generation, ends while the other runs: the first campaign's end must not cut the others
+# off the secured domain (its Bus made the domain; Cyclone deletes a domain's participants with it).
 study_base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 5 generations: 8 seed: 3 migration_interval: 4 }',
                     open(problem).read(), count=1)
 open(os.path.join(work, 'study_base.pbtxt'), 'w').write(study_base)
 study = os.path.join(work, 'study.pbtxt')
 open(study, 'w').write('name: "reuse"\nbase: "study_base.pbtxt"\n'
-                       'axis { name: "reuse" level { name: "rtls" } level { name: "exp" set { path: "reuse.mode" value: "EXPENDABLE" } } }\n')
+                       'variant { name: "exp" set { path: "reuse.mode" value: "EXPENDABLE" } set { path: "optimizer.generations" value: "1" } }\n'
+                       'variant { name: "rtls" }\n')
 def ranking(out):
     return [(row['rank'], row['name'], row['price_per_flight'], row['orbit_reached'], row['landed']) for row in csv.DictReader(open(os.path.join(out, 'study.csv')))]
 study_runs = {}
