@@ -147,12 +147,12 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   };
   // When every live evaluator is tripped, they all get work again (by capacity).
   const auto threads_of = [&](const Peer& p, bool healthy_exist) { return healthy_exist ? p.weight : p.capacity; };
-  const auto chunk_size = [&](bool healthy_exist) {
-    std::size_t threads = 0;
-    for (const auto& [id, p] : live_) threads += threads_of(p, healthy_exist);
-    const std::size_t fair = (n + kChunksPerThread * std::max<std::size_t>(1, threads) - 1) / (kChunksPerThread * std::max<std::size_t>(1, threads));
-    const std::size_t by_time = mean_evaluation_s_ > 0 ? static_cast<std::size_t>(std::ceil(kChunkWork_s / mean_evaluation_s_)) : 1;
-    return std::clamp<std::size_t>(std::min(fair, by_time), 1, kMaxChunk);
+  // As many candidates as kChunkWork_s of work, by the evaluations' mean time so far: one per chunk
+  // for evaluations of milliseconds (the work spreads over every thread), many for short ones (a
+  // batch of microsecond evaluations is not worth a round trip to each of many evaluators).
+  const auto chunk_size = [&] {
+    const double by_time = mean_evaluation_s_ > 0 ? std::ceil(kChunkWork_s / mean_evaluation_s_) : 1.0;
+    return static_cast<std::size_t>(std::clamp(by_time, 1.0, static_cast<double>(kMaxChunk)));
   };
   const auto send = [&](const std::string& id, Peer& p, std::vector<std::uint32_t> indices, bool probe) {
     std::sort(indices.begin(), indices.end());
@@ -167,7 +167,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   // Chunks to every evaluator with room, one each in turn, while candidates wait.
   const auto dispatch = [&] {
     const bool healthy_exist = any_healthy();
-    const std::size_t size = chunk_size(healthy_exist);
+    const std::size_t size = chunk_size();
     for (bool sent = true; sent && !queue.empty();) {
       sent = false;
       for (auto& [id, p] : live_) {

@@ -2,9 +2,10 @@
 // coordinator moves through N evaluator processes that answer at once (srlv-evaluator --null: the sum
 // of squares instead of a flight), on loopback DDS. With real evaluations of a few milliseconds this
 // is the ceiling of the cluster the coordinator can keep busy: 50 evaluators of 1 ms need 50 000
-// candidates/s. Each iteration is one batch of 10 000 twenty-parameter candidates through
-// DdsCampaignEvaluator, as a campaign's generations are; the processes, their discovery and a first
-// batch are set up before the timing.
+// candidates/s. Each iteration is one batch of twenty-parameter candidates through
+// DdsCampaignEvaluator, as a campaign's generations are: 10 000 (the coordinator's ceiling) and 80
+// (the reference campaign's 4 islands of 20: one round trip per generation dominates); the processes,
+// their discovery and a first batch are set up before the timing.
 //   bench_dds_throughput [--benchmark_filter=...]   (from the build folder: it starts bin/srlv-evaluator)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -20,11 +21,11 @@ namespace {
 
 using namespace srlv;
 
-constexpr std::size_t kBatch = 10000;
 constexpr std::size_t kParameters = 20;
 
 void BM_NullEvaluatorThroughput(benchmark::State& state) {
   const int evaluators = static_cast<int>(state.range(0));
+  const auto batch_size = static_cast<std::size_t>(state.range(1));
   setenv("CYCLONEDDS_URI", "file://" SRLV_DEPLOY_DIR "/cyclonedds/loopback.xml", 1);
   const int domain = 40 + static_cast<int>((getpid() + evaluators) % 150);
   const std::string campaign = "throughput-" + std::to_string(getpid()) + "-" + std::to_string(evaluators);
@@ -36,7 +37,7 @@ void BM_NullEvaluatorThroughput(benchmark::State& state) {
                                                         .problem_hash = 0x5eed});
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  std::vector<optim::Vector> batch(kBatch, optim::Vector(kParameters));
+  std::vector<optim::Vector> batch(batch_size, optim::Vector(kParameters));
   for (auto& x : batch)
     for (auto& v : x) v = uniform(random);
   // Until every evaluator is in the campaign (the first batch waits for the claim window, and the
@@ -46,10 +47,15 @@ void BM_NullEvaluatorThroughput(benchmark::State& state) {
   dds.evaluate(batch);
   for (auto _ : state) benchmark::DoNotOptimize(dds.evaluate(batch));
   state.counters["evaluators"] = static_cast<double>(dds.live_evaluators());
-  state.counters["candidates_per_s"] = benchmark::Counter(static_cast<double>(kBatch * state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["candidates_per_s"] = benchmark::Counter(static_cast<double>(batch_size * state.iterations()), benchmark::Counter::kIsRate);
   state.counters["resent"] = static_cast<double>(dds.reassigned());
 }
-BENCHMARK(BM_NullEvaluatorThroughput)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_NullEvaluatorThroughput)
+    ->ArgNames({"evaluators", "batch"})
+    ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {80, 10000}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 
