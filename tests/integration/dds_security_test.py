@@ -16,7 +16,8 @@ without credentials (hostile_peer blind) that sends a fake Problem and forged Re
   the same study without security (same config and seed: the same campaigns, DESIGN.md), the secured
   Monte Carlo gives the samples of the threads;
 - bad input, exit 2 with the reason: a security folder without its files, and --domain 231 or 232
-  with --security (Cyclone's governance parser refuses a domain id above 230) for every executable.
+  with --security (Cyclone's governance parser refuses a domain id above 230) for every executable
+  (srlv's commands, srlv-coordinator, srlv-evaluator, srlv-monitor).
 Usage: dds_security_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR SRLV"""
 import csv, json, os, random, re, subprocess, sys, tempfile, time
 
@@ -184,7 +185,8 @@ for d in ['231', '232']:
                  [srlv, 'sweep', '--config', problem, '--out', os.path.join(work, 'bad-sweep'), '--reoptimize'],
                  [srlv, 'montecarlo', '--config', design, '--samples', '2', '--seed', '1', '--out', os.path.join(work, 'bad-mc'), '--evaluators', '1'],
                  [coordinator, '--config', problem, '--out', os.path.join(work, 'bad-coordinator'), '--campaign', 'bad'],
-                 [evaluator, '--campaign', 'bad']]:
+                 [evaluator, '--campaign', 'bad'],
+                 [os.path.join(os.path.dirname(evaluator), 'srlv-monitor'), '--once']]:  # the build puts the executables side by side
         r = subprocess.run(args + ['--domain', d, '--security', security], env=env, capture_output=True, text=True, timeout=60)
         check(r.returncode == 2 and f'--domain {d} with --security' in r.stderr and '0 to 230' in r.stderr,
               f'{os.path.basename(args[0])} {args[1]} --domain {d} --security: exit {r.returncode}, {r.stderr[-300:]!r}')
