@@ -119,6 +119,17 @@ with tempfile.TemporaryDirectory() as work:
         check(os.path.exists(path) and open(path).read() == version.stdout,
               f'{name} --out: version.txt {open(path).read() if os.path.exists(path) else "missing"!r}, srlv --version {version.stdout!r}')
 
+# A study override out of the config's range table (Stage.engines [1, 64]; NaN and inf refused
+# everywhere) is bad input as the same value in a config file: exit 2 before anything runs, naming
+# the study file, the override's line and the field.
+with tempfile.TemporaryDirectory() as work:
+    for path, value in [('stage[0].engines', '65'), ('mission.payload_mass_kg', 'nan'), ('stage[0].burn_time_s', 'inf')]:
+        study = os.path.join(work, 'study.pbtxt')
+        open(study, 'w').write(f'base: "{os.path.abspath(os.path.join(examples, "reference_500kg_rp1.pbtxt"))}"\n'
+                               f'variant {{ name: "v"\n  set {{ path: "{path}" value: "{value}" }} }}\n')
+        r = run('study', '--config', study, '--out', os.path.join(work, 'out'), '--evaluators', '0', '--dry-run')
+        check(r.returncode == 2 and f'{study}:3: {path}: {value} is out of range' in r.stderr, f'study override {path} {value}: exit {r.returncode}, {r.stderr!r}')
+
 # Bad configs: exit status 2, the file, the line and the field in the message.
 cases = [  # file, line, field
     ('bad_unknown_field.pbtxt', 3, 'no_such_field'),
