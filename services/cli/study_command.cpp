@@ -300,16 +300,9 @@ int run_study(const StudyOptions& o, const StudySource& source) {
   }
 
   // One pool of evaluator processes serving every campaign still to run (one partition each).
-  std::unique_ptr<wire::Bus> secured_domain;
   std::unique_ptr<coordinator::EvaluatorProcesses> pool;
   if (o.evaluators != 0 && !todo.empty()) {
     coordinator::use_loopback_dds_unless_configured();
-    // With DDS Security a Bus creates the secured domain, the later Buses of this process join it,
-    // and the domain goes with the Bus that made it, taking the other Buses' participants along
-    // (Cyclone deletes a domain's participants with it): the first campaign to end would cut off
-    // the campaigns still running. A Bus of the study's own, made before any campaign's and kept
-    // to the end, holds the domain instead (in a partition no campaign uses).
-    if (!wire::security_dir().empty()) secured_domain = std::make_unique<wire::Bus>(o.domain, prefix + "-domain", wire::Role::coordinator);
     const int processes = o.evaluators < 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : o.evaluators;
     pool = std::make_unique<coordinator::EvaluatorProcesses>(coordinator::sibling_executable("srlv-evaluator"), processes, o.domain, ids);
   }

@@ -268,6 +268,7 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
   if (s.out.empty()) throw config::ConfigError(o.config_path, 0, "--out", o.command + " needs --out DIR (or --resume DIR)");
   prepare_results_folder(s.out);
   s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", wire::host_name(), getpid(), std::random_device{}()) : o.campaign;  // a nonce: unique
+  s.dds_settings.claim_id = !o.campaign.empty();
   if (o.source == EvaluatorSource::external) s.dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
   const auto& service = doc->config().service();
   const auto seconds = [&](std::string_view field, double value) {

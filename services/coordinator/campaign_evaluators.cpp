@@ -52,10 +52,13 @@ constexpr std::uint64_t kProbeEvery = 4;                        // batches betwe
 constexpr auto kMatchWait = std::chrono::milliseconds(2000);    // how long a new evaluator's reader may take to match
 constexpr auto kClaimWindow = std::chrono::milliseconds(1500);  // how long another owner's Problem may take to arrive
 // Chunks: several candidates per sample, so that the cost of a sample (tens of microseconds each
-// way on loopback, notes/dds.md) stays small against the work it carries, and a few chunks in flight
-// per evaluator thread, so that a thread that finishes finds its next chunk waiting.
+// way on loopback, notes/dds.md) stays small against the work it carries; and, while plenty waits,
+// a second chunk in flight per evaluator thread, so that a thread that finishes finds its next chunk
+// waiting instead of a round trip (none at a batch's tail, where it would wait behind the first
+// while another evaluator idles).
 constexpr std::uint32_t kChunksPerThread = 2;
-constexpr double kChunkWork_s = 0.002;          // a chunk carries at least this much work, by the evaluations' mean time
+constexpr double kChunkWork_s = 0.01;           // a chunk carries this much work, by the evaluations' mean time
+constexpr double kLeastChunkWork_s = 0.0002;    // and at least this much at the end of a batch
 constexpr std::size_t kMaxChunk = 512;          // candidates per chunk at most
 constexpr std::size_t kMaxEvaluators = 1024;    // evaluator ids followed at once (a flood of statuses is not)
 }  // namespace
@@ -105,17 +108,16 @@ void DdsCampaignEvaluator::update_evaluators() {
 std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim::Vector> batch) {
   ++batch_;
   // The campaign id is ours alone: a live coordinator that already owns it makes this one refuse to
-  // start (its durable Problem reaches us within discovery, kClaimWindow on loopback).
-  if (batch_ == 1)
-    while (Clock::now() - created_ < kClaimWindow) {
-      check_ownership(true);
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  check_ownership(batch_ == 1);
+  // start (its durable Problem reaches us within discovery, kClaimWindow on loopback). The first batch
+  // is evaluated meanwhile (an evaluator bound to the other owner drops our chunks; one bound to us
+  // is released when we exit), and returns only once the window has passed.
+  const bool claiming = batch_ == 1 && settings_.claim_id;
+  check_ownership(claiming);
   const auto waiting_since = Clock::now();
   for (update_evaluators(); live_.empty(); update_evaluators()) {
     if (Clock::now() - waiting_since > settings_.evaluator_wait) throw std::runtime_error("no evaluator joined the campaign " + campaign_);
     bus_.wait(100);
+    check_ownership(claiming);
   }
 
   // Every candidate waits in `queue` until a chunk takes it; a chunk that is answered, or given up
@@ -149,10 +151,20 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   const auto threads_of = [&](const Peer& p, bool healthy_exist) { return healthy_exist ? p.weight : p.capacity; };
   // As many candidates as kChunkWork_s of work, by the evaluations' mean time so far: one per chunk
   // for evaluations of milliseconds (the work spreads over every thread), many for short ones (a
-  // batch of microsecond evaluations is not worth a round trip to each of many evaluators).
-  const auto chunk_size = [&] {
-    const double by_time = mean_evaluation_s_ > 0 ? std::ceil(kChunkWork_s / mean_evaluation_s_) : 1.0;
-    return static_cast<std::size_t>(std::clamp(by_time, 1.0, static_cast<double>(kMaxChunk)));
+  // batch of microsecond evaluations is not worth a round trip to each of many evaluators). Guided
+  // towards the end of a batch: no larger than a share of what waits, so the evaluators finish
+  // together, though never below kLeastChunkWork_s of work.
+  const auto total_threads = [&](bool healthy_exist) {
+    std::size_t threads = 0;
+    for (const auto& [id, p] : live_) threads += threads_of(p, healthy_exist);
+    return std::max<std::size_t>(1, threads);
+  };
+  const auto chunk_size = [&](std::size_t threads) {
+    if (mean_evaluation_s_ <= 0) return std::size_t{1};
+    const double by_time = std::ceil(kChunkWork_s / mean_evaluation_s_);
+    const double least = std::ceil(kLeastChunkWork_s / mean_evaluation_s_);
+    const double share = std::ceil(static_cast<double>(queue.size()) / static_cast<double>(kChunksPerThread * threads));
+    return static_cast<std::size_t>(std::clamp(std::min(by_time, std::max(share, least)), 1.0, static_cast<double>(kMaxChunk)));
   };
   const auto send = [&](const std::string& id, Peer& p, std::vector<std::uint32_t> indices, bool probe) {
     std::sort(indices.begin(), indices.end());
@@ -167,13 +179,15 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   // Chunks to every evaluator with room, one each in turn, while candidates wait.
   const auto dispatch = [&] {
     const bool healthy_exist = any_healthy();
-    const std::size_t size = chunk_size();
     for (bool sent = true; sent && !queue.empty();) {
       sent = false;
       for (auto& [id, p] : live_) {
         while (!queue.empty() && done[queue.front()]) queue.pop_front();
         if (queue.empty()) break;
-        if (p.in_flight >= kChunksPerThread * threads_of(p, healthy_exist)) continue;
+        const std::size_t threads = total_threads(healthy_exist);
+        const std::size_t size = chunk_size(threads);
+        const std::uint32_t depth = queue.size() > threads * size ? kChunksPerThread : 1;  // the prefetch, while plenty waits
+        if (p.in_flight >= depth * threads_of(p, healthy_exist)) continue;
         // Assignments are volatile: a new evaluator's reader must have matched first (one that
         // announces itself and never matches holds its share up once, by kMatchWait).
         if (!p.matched) p.matched = bus_.assignment_reader_matched(id) || Clock::now() - p.joined > kMatchWait;
@@ -299,8 +313,9 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   // the moment the last one went: a long batch on a loaded machine, in which a lease lapses for a
   // moment, is not a campaign without evaluators.
   auto alone_since = Clock::now();
-  while (left > 0) {
-    bus_.wait(queue.empty() ? 100 : 10);
+  while (left > 0 || (claiming && Clock::now() - created_ < kClaimWindow)) {
+    if (claiming) check_ownership(true);
+    bus_.wait(queue.empty() && !claiming ? 100 : 10);
     bus_.take_results(on_result);
     update_evaluators();
     const auto now = Clock::now();

@@ -39,6 +39,7 @@ struct DdsSettings {
   std::chrono::milliseconds result_deadline{10000};   // an assignment unanswered this long is sent again
   std::chrono::milliseconds evaluator_wait{60000};    // how long to wait for a first evaluator
   std::uint64_t problem_hash = 0;                     // the Problem's config_hash: in every Assignment, checked in every Result
+  bool claim_id = true;                               // watch for another owner of the id (a generated id, with its nonce, needs not)
 };
 
 // The most threads an evaluator's announced capacity counts for: a larger announcement (a bug, or a
@@ -58,9 +59,10 @@ inline constexpr std::uint32_t kMaxEvaluatorCapacity = 256;
 // the chunk's candidates), and carries the campaign's problem hash. Everything else is dropped and
 // counted (duplicate, late, stray: dropped_results; forged or of another problem: rejected_results).
 //
-// Campaign ids: the first batch waits until the DdsCampaignEvaluator is 1.5 s old, watching for a
-// live Problem of the same campaign from another coordinator: then it throws config::ConfigError
-// (exit 2) instead of mixing two campaigns. Results also carry the owner nonce of the Assignment.
+// Campaign ids: an id given by the user is claimed: the first batch returns only once the
+// DdsCampaignEvaluator is 1.5 s old, watching meanwhile for a live Problem of the same campaign from
+// another coordinator: then it throws config::ConfigError (exit 2) instead of mixing two campaigns.
+// A generated id carries a random nonce and is not claimed. Results also carry the owner nonce of the Assignment.
 //
 // Circuit breaker: an evaluator that misses a deadline is tripped: every chunk it holds goes
 // elsewhere at once (a ghost costs one deadline, not one per chunk) and it gets no work. Every few

@@ -2,10 +2,12 @@
 # The campaign benchmark: the first loop of the reference problem (4 islands of 20, G generations)
 # evaluated in-process on 1 and 2 threads and by 1 and 2 evaluator processes over loopback DDS;
 # evaluations per second, the parallel efficiency of 2 processes against 1, and the messaging
-# overhead per candidate (1 process against 1 in-process thread). Run from the project's root after
-# a build:  tests/benchmarks/bench_campaign.sh [GENERATIONS]
+# overhead per candidate (1 process against 1 in-process thread). Each run is repeated REPEATS times
+# and its shortest wall time kept: on a shared virtual machine a single run moves by 30 %. Run from
+# the project's root after a build:  tests/benchmarks/bench_campaign.sh [GENERATIONS] [REPEATS]
 set -euo pipefail
-generations=${1:-100}
+generations=${1:-300}
+repeats=${2:-3}
 srlv=build/bin/srlv
 work=$(mktemp -d)
 # The first loop only: no free return parameters, so no second loop.
@@ -15,12 +17,21 @@ sed -e 's/  boostback_time_s { min: 20 max: 60 }   boostback_pitch_deg { value: 
 export CYCLONEDDS_URI=file://$PWD/deploy/cyclonedds/loopback.xml
 run() {  # name, options...
   local name=$1; shift
-  "$srlv" optimize --config "$work/problem.pbtxt" --out "$work/$name" --generations "$generations" --quiet "$@" > /dev/null
-  python3 - "$work/$name/optimum.json" "$name" <<'PY'
-import json, sys
-d = json.load(open(sys.argv[1]))
+  for k in $(seq "$repeats"); do
+    "$srlv" optimize --config "$work/problem.pbtxt" --out "$work/$name-$k" --generations "$generations" --quiet "$@" > /dev/null
+  done
+  python3 - "$work" "$name" "$repeats" <<'PY'
+import json, shutil, sys
+work, name, repeats = sys.argv[1], sys.argv[2], int(sys.argv[3])
+runs = [json.load(open(f"{work}/{name}-{k}/optimum.json")) for k in range(1, repeats + 1)]
+assert len({tuple(r['design_vector']) for r in runs}) == 1, f"{name}: the repeats disagree"
+d = min(runs, key=lambda r: r['wall_time_s'])  # the shortest: the least disturbed by the machine
+shutil.copytree(f"{work}/{name}-1", f"{work}/{name}")
+json.dump(d, open(f"{work}/{name}/optimum.json", "w"))
 # wall_time_s covers the first loop and the final reports; the reports are the same for every run.
-print(f"{sys.argv[2]:<22} {d['evaluations']:>7} evaluations  {d['wall_time_s']:7.2f} s  {d['evaluations'] / d['wall_time_s']:8.0f} ev/s  fitness {d['fitness'][0]:.10g}")
+times = ', '.join('%.2f' % r['wall_time_s'] for r in runs)
+print(f"{name:<22} {d['evaluations']:>7} evaluations  {d['wall_time_s']:7.2f} s (of {times})"
+      f"  {d['evaluations'] / d['wall_time_s']:8.0f} ev/s  fitness {d['fitness'][0]:.10g}")
 PY
 }
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
@@ -34,6 +45,7 @@ t = {n: json.load(open(f"{sys.argv[1]}/{n}/optimum.json")) for n in ['threads-1'
 e = t['threads-1']['evaluations']
 print(f"parallel efficiency, 2 processes against 1: {t['processes-1']['wall_time_s'] / t['processes-2']['wall_time_s'] / 2:.0%}")
 print(f"parallel efficiency, 2 threads against 1:   {t['threads-1']['wall_time_s'] / t['threads-2']['wall_time_s'] / 2:.0%}")
+print(f"2 processes against 2 threads:              {t['threads-2']['wall_time_s'] / t['processes-2']['wall_time_s']:.0%} of the threads' rate")
 overhead = (t['processes-1']['wall_time_s'] - t['threads-1']['wall_time_s']) / e
 per_eval = t['threads-1']['wall_time_s'] / e
 print(f"messaging overhead per candidate: {overhead * 1e6:.0f} us ({overhead / per_eval:.1%} of an evaluation of {per_eval * 1e3:.2f} ms)")
