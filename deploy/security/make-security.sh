@@ -8,10 +8,13 @@
 #   DIR/governance.p7s, permissions.p7s   signed by the CA (the .xml beside them is what was signed)
 # Governance: no unauthenticated participant joins (discovery and liveliness encrypted); every srlv
 # topic is access-controlled, its data encrypted and signed (ENCRYPT: AES-GCM with a message
-# authentication code). Permissions: every role (coordinator, evaluator, monitor) may publish and
-# subscribe the srlv topics. (Narrower grants per role, e.g. Problems from the coordinator only,
-# were refused by Cyclone 0.10.2 at topic creation, "Not Allowed By Security": each process creates
-# all five topics.) Domains 0-230: Cyclone's governance parser refuses a larger id (a document
+# authentication code). Permissions: each role its own topics, so that an identity on a cluster node
+# (the evaluator's is on every node) cannot steer a campaign:
+#   coordinator  publishes Problem, Assignment, Progress; subscribes Problem, Result, EvaluatorStatus
+#   evaluator    publishes Result, EvaluatorStatus;        subscribes Problem, Assignment
+#   monitor      publishes nothing;                        subscribes EvaluatorStatus, Progress
+# (each process creates only the topics of its role: Cyclone refuses a topic a participant has no
+# grant for, "Not Allowed By Security"). Domains 0-230: Cyclone's governance parser refuses a larger id (a document
 # granting 0-232 is not parsed at all), so every executable refuses --domain 231 or 232 with
 # --security (services/wire/service_arguments.hpp).
 # Usage: make-security.sh DIR [DAYS]   (openssl; RSA-2048 keys; valid DAYS days, default 3650)
@@ -84,7 +87,9 @@ XML
   echo '<?xml version="1.0" encoding="utf-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
   echo '  <permissions>'
-  for role in coordinator evaluator monitor; do grant "$role" "srlv_*" "srlv_*"; done
+  grant coordinator "srlv_Problem srlv_Assignment srlv_Progress" "srlv_Problem srlv_Result srlv_EvaluatorStatus"
+  grant evaluator "srlv_Result srlv_EvaluatorStatus" "srlv_Problem srlv_Assignment"
+  grant monitor "" "srlv_EvaluatorStatus srlv_Progress"
   echo '  </permissions>'
   echo '</dds>'
 } > permissions.xml

@@ -247,10 +247,16 @@ Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& 
     e.work_qos = dds_create_qos();
     dds_copy_qos(e.work_qos, work);
 
-    e.problem_topic = check(dds_create_topic(e.participant, &srlv_wire_Problem_desc, "srlv_Problem", durable, nullptr), "create_topic Problem");
-    e.assignment_topic = check(dds_create_topic(e.participant, &srlv_wire_Assignment_desc, "srlv_Assignment", work, nullptr), "create_topic Assignment");
-    e.result_topic = check(dds_create_topic(e.participant, &srlv_wire_Result_desc, "srlv_Result", work, nullptr), "create_topic Result");
-    e.progress_topic = check(dds_create_topic(e.participant, &srlv_wire_Progress_desc, "srlv_Progress", durable, nullptr), "create_topic Progress");
+    // Only the topics this role writes or reads: with DDS Security a participant may create a topic
+    // only where its permissions grant it (make-security.sh grants each role its own topics).
+    const bool monitor = role == Role::monitor;
+    if (!monitor) {
+      e.problem_topic = check(dds_create_topic(e.participant, &srlv_wire_Problem_desc, "srlv_Problem", durable, nullptr), "create_topic Problem");
+      e.assignment_topic = check(dds_create_topic(e.participant, &srlv_wire_Assignment_desc, "srlv_Assignment", work, nullptr), "create_topic Assignment");
+      e.result_topic = check(dds_create_topic(e.participant, &srlv_wire_Result_desc, "srlv_Result", work, nullptr), "create_topic Result");
+    }
+    if (role != Role::evaluator)
+      e.progress_topic = check(dds_create_topic(e.participant, &srlv_wire_Progress_desc, "srlv_Progress", durable, nullptr), "create_topic Progress");
     e.status_topic = check(dds_create_topic(e.participant, &srlv_wire_EvaluatorStatus_desc, "srlv_EvaluatorStatus", status_qos, nullptr),
                            "create_topic EvaluatorStatus");
 

@@ -5,7 +5,9 @@
 // QoS (notes/dds.md section 4.1): Problem RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1; Assignment and
 // Result RELIABLE + KEEP_ALL; EvaluatorStatus RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1 with
 // AUTOMATIC liveliness (lease 2 s): a killed evaluator's instance goes NOT_ALIVE, and its candidates
-// are assigned again. Every entity lives in the partition "srlv/<campaign>".
+// are assigned again. Every entity lives in the partition "srlv/<campaign>", but the assignments:
+// they go to "srlv/<campaign>/<evaluator>", where only that evaluator reads. Each role creates only
+// the topics it writes or reads (DDS Security grants each role its own, deploy/security).
 //
 // Who sent what: every message taken carries `sender`, the DDS participant of the writer that wrote it
 // (from the sample's publication handle, not from anything in the payload, which any peer can claim).

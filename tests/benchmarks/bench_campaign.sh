@@ -15,11 +15,18 @@ sed -e 's/  boostback_time_s { min: 20 max: 60 }   boostback_pitch_deg { value: 
     -e 's/  reentry_start_altitude_m { min: 50000 max: 80000 }   reentry_end_altitude_m { min: 30000 max: 55000 }/  reentry_start_altitude_m { value: 60000 }   reentry_end_altitude_m { value: 40000 }/' \
     examples/reference_500kg_rp1.pbtxt > "$work/problem.pbtxt"
 export CYCLONEDDS_URI=file://$PWD/deploy/cyclonedds/loopback.xml
-run() {  # name, options...
-  local name=$1; shift
-  for k in $(seq "$repeats"); do
-    "$srlv" optimize --config "$work/problem.pbtxt" --out "$work/$name-$k" --generations "$generations" --quiet "$@" > /dev/null
+names=(threads-1 threads-2 processes-1 processes-2)
+options=("--evaluators 0 --threads 1" "--evaluators 0 --threads 2" "--evaluators 1 --threads 1" "--evaluators 2 --threads 1")
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
+# The repeats interleaved (each round runs the four once), so that a slow spell of the machine
+# falls on every configuration alike.
+for k in $(seq "$repeats"); do
+  for i in "${!names[@]}"; do
+    # shellcheck disable=SC2086  # the options are words
+    "$srlv" optimize --config "$work/problem.pbtxt" --out "$work/${names[$i]}-$k" --generations "$generations" --quiet ${options[$i]} > /dev/null
   done
+done
+for name in "${names[@]}"; do
   python3 - "$work" "$name" "$repeats" <<'PY'
 import json, shutil, sys
 work, name, repeats = sys.argv[1], sys.argv[2], int(sys.argv[3])
@@ -33,12 +40,7 @@ times = ', '.join('%.2f' % r['wall_time_s'] for r in runs)
 print(f"{name:<22} {d['evaluations']:>7} evaluations  {d['wall_time_s']:7.2f} s (of {times})"
       f"  {d['evaluations'] / d['wall_time_s']:8.0f} ev/s  fitness {d['fitness'][0]:.10g}")
 PY
-}
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-run threads-1 --evaluators 0 --threads 1
-run threads-2 --evaluators 0 --threads 2
-run processes-1 --evaluators 1 --threads 1
-run processes-2 --evaluators 2 --threads 1
+done
 python3 - "$work" <<'PY'
 import json, sys
 t = {n: json.load(open(f"{sys.argv[1]}/{n}/optimum.json")) for n in ['threads-1', 'threads-2', 'processes-1', 'processes-2']}

@@ -15,6 +15,10 @@ without credentials (hostile_peer blind) that sends a fake Problem and forged Re
   (the governance admits no unauthenticated participant); the secured study ranks its variants as
   the same study without security (same config and seed: the same campaigns, DESIGN.md), the secured
   Monte Carlo gives the samples of the threads;
+- each role its own grants (make-security.sh): the secured monitor starts; an evaluator's identity
+  (on every cluster node) given to a coordinator, and a monitor's given to an evaluator, are refused
+  by DDS Security at their first topic ("Not Allowed By Security"), so a stolen evaluator key cannot
+  publish a Problem or Assignments;
 - bad input, exit 2 with the reason: a security folder without its files, and --domain 231 or 232
   with --security (Cyclone's governance parser refuses a domain id above 230) for every executable
   (srlv's commands, srlv-coordinator, srlv-evaluator, srlv-monitor).
@@ -41,7 +45,7 @@ problem = os.path.join(work, 'problem.pbtxt')
 open(problem, 'w').write(base)
 fake = os.path.join(work, 'fake.pbtxt')
 open(fake, 'w').write(re.sub(r'payload_mass_kg: *[0-9.eE+-]+', 'payload_mass_kg: 5000', base))
-domains = random.sample(range(20, 220), 7)
+domains = random.sample(range(20, 220), 8)
 
 def generations_written(out):
     try:
@@ -168,6 +172,24 @@ for name, extra in [('mc-threads', ['--threads', '1']), ('mc-secured', ['--evalu
         all_secured(name, children, 1)
     mc[name] = open(os.path.join(out, 'samples.csv')).read() if r.returncode == 0 else None
 check(mc['mc-secured'] is not None and mc['mc-secured'] == mc['mc-threads'], 'montecarlo --evaluators --security: samples.csv differs from the threads\'')
+
+# Each role its own grants: another role's identity is refused at its first topic.
+import shutil
+def as_role(role, identity):
+    folder = os.path.join(work, f'{role}-as-{identity}')
+    shutil.copytree(security, folder)
+    for suffix in ['.pem', '_key.pem']:
+        shutil.copy(os.path.join(security, identity + suffix), os.path.join(folder, role + suffix))
+    return folder
+monitor = os.path.join(os.path.dirname(evaluator), 'srlv-monitor')
+role_domain = domains.pop()
+r = subprocess.run([monitor, '--once', '--domain', str(role_domain), '--security', security], env=env, capture_output=True, text=True, timeout=60)
+check(r.returncode == 0, f'the secured monitor: exit {r.returncode}, {r.stderr[-300:]!r}')
+for args, who in [([coordinator, '--config', problem, '--out', os.path.join(work, 'forged-coordinator'), '--campaign', 'forged', '--quiet',
+                    '--security', as_role('coordinator', 'evaluator')], "a coordinator with the evaluator's identity"),
+                  ([evaluator, '--campaign', 'forged', '--security', as_role('evaluator', 'monitor')], "an evaluator with the monitor's identity")]:
+    r = subprocess.run(args + ['--domain', str(role_domain)], env=env, capture_output=True, text=True, timeout=60)
+    check(r.returncode != 0 and 'Not Allowed By Security' in r.stderr, f'{who}: exit {r.returncode}, {r.stderr[-300:]!r}')
 
 # Bad input: exit 2 before any work, with the reason. A folder without the material:
 empty = os.path.join(work, 'no-material')
