@@ -61,6 +61,7 @@ constexpr double kChunkWork_s = 0.01;           // a chunk carries this much wor
 constexpr double kLeastChunkWork_s = 0.0002;    // and at least this much at the end of a batch
 constexpr std::size_t kMaxChunk = 512;          // candidates per chunk at most
 constexpr std::size_t kMaxEvaluators = 1024;    // evaluator ids followed at once (a flood of statuses is not)
+constexpr std::size_t kMaxIdsPerParticipant = 4; // evaluator ids one participant may announce (srlv-evaluator: one per campaign)
 }  // namespace
 
 void DdsCampaignEvaluator::update_evaluators() {
@@ -91,10 +92,13 @@ void DdsCampaignEvaluator::update_evaluators() {
       it->second.weight = std::min(it->second.weight, capacity);
       return;
     }
-    if (!wire::addressable_evaluator_id(s.evaluator) || live_.size() >= kMaxEvaluators) {
-      if (++foreign_statuses_ <= 5)
-        spdlog::warn("campaign {}: ignored evaluator '{}': {}", campaign_, s.evaluator,
-                     live_.size() >= kMaxEvaluators ? fmt::format("already {} evaluators", kMaxEvaluators) : "not an id of a partition");
+    const auto ids_of_sender = std::count_if(live_.begin(), live_.end(), [&](const auto& entry) { return entry.second.sender == s.sender; });
+    const char* refused = !wire::addressable_evaluator_id(s.evaluator)                        ? "not an id of a partition"
+                          : live_.size() >= kMaxEvaluators                                     ? "too many evaluators"
+                          : static_cast<std::size_t>(ids_of_sender) >= kMaxIdsPerParticipant ? "too many evaluator ids from one participant"
+                                                                                              : nullptr;
+    if (refused) {
+      if (++foreign_statuses_ <= 5) spdlog::warn("campaign {}: ignored evaluator '{}': {}", campaign_, s.evaluator, refused);
       return;
     }
     Peer p;
@@ -136,8 +140,10 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   std::deque<std::uint32_t> queue;
   for (std::uint32_t i = 0; i < n; ++i) queue.push_back(i);
   std::vector<char> done(n, 0);
-  std::vector<int> errors(n, 0);
+  std::vector<std::set<std::string>> failed_by(n);  // the evaluators that answered a candidate with an error
+  std::vector<int> failures(n, 0);                   // its failures while every live evaluator had failed it
   std::size_t left = n;
+  auto last_accepted = Clock::now();  // when a result was last accepted
   std::vector<optim::Fitness> out(n);
   last_.assign(n, {});
   for (auto& [id, p] : live_) p.in_flight = 0;
@@ -176,12 +182,41 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     if (!probe) ++p.in_flight;
     return true;
   };
+  // Closes a chunk; its candidates not done wait again.
+  const auto give_up = [&](Chunk& c) {
+    c.open = false;
+    if (const auto peer = live_.find(c.evaluator); peer != live_.end() && peer->second.sender == c.sender && !c.probe && peer->second.in_flight > 0)
+      --peer->second.in_flight;
+    if (c.probe) return;
+    for (auto i : c.indices)
+      if (!done[i]) {
+        queue.push_front(i);
+        ++reassigned_;
+      }
+  };
+  const auto trip = [&](const std::string& id, Peer& p, Clock::time_point now, const std::string& why) {
+    p.weight = 0;
+    p.tripped_batch = batch_;
+    p.tripped_at = now;
+    ++trips_;
+    late.insert(id);
+    if (trips_ <= 20)
+      spdlog::warn("campaign {}: evaluator {} {}: its candidates go elsewhere, it gets no work until it answers a probe", campaign_, id, why);
+    for (auto& c : chunks)  // a ghost costs one deadline, not one per chunk
+      if (c.open && c.evaluator == id && c.sender == p.sender) give_up(c);
+  };
   // Chunks to every evaluator with room, one each in turn, while candidates wait.
   const auto dispatch = [&] {
     const bool healthy_exist = any_healthy();
+    // In turn from a rotating start: no evaluator id is first every time.
+    std::vector<std::pair<const std::string*, Peer*>> order;
+    for (auto& [id, p] : live_) order.emplace_back(&id, &p);
+    if (!order.empty()) std::rotate(order.begin(), order.begin() + static_cast<long>(rotation_++ % order.size()), order.end());
     for (bool sent = true; sent && !queue.empty();) {
       sent = false;
-      for (auto& [id, p] : live_) {
+      for (auto [id_ptr, peer_ptr] : order) {
+        const std::string& id = *id_ptr;
+        Peer& p = *peer_ptr;
         while (!queue.empty() && done[queue.front()]) queue.pop_front();
         if (queue.empty()) break;
         const std::size_t threads = total_threads(healthy_exist);
@@ -200,34 +235,12 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
         const auto taken = indices;
         if (send(id, p, std::move(indices), false)) {
           sent = true;
-        } else {
+        } else {  // its writer stayed blocked: a reader in its partition does not acknowledge
           queue.insert(queue.begin(), taken.begin(), taken.end());
+          if (!p.tripped()) trip(id, p, Clock::now(), "cannot be written to (a reader of its partition does not acknowledge)");
         }
       }
     }
-  };
-  // Closes a chunk; its candidates not done wait again.
-  const auto give_up = [&](Chunk& c) {
-    c.open = false;
-    if (const auto peer = live_.find(c.evaluator); peer != live_.end() && peer->second.sender == c.sender && !c.probe && peer->second.in_flight > 0)
-      --peer->second.in_flight;
-    if (c.probe) return;
-    for (auto i : c.indices)
-      if (!done[i]) {
-        queue.push_front(i);
-        ++reassigned_;
-      }
-  };
-  const auto trip = [&](const std::string& id, Peer& p, Clock::time_point now) {
-    p.weight = 0;
-    p.tripped_batch = batch_;
-    p.tripped_at = now;
-    ++trips_;
-    late.insert(id);
-    spdlog::warn("campaign {}: evaluator {} missed the {} ms deadline: its candidates go elsewhere, it gets no work until it answers a probe",
-                 campaign_, id, settings_.result_deadline.count());
-    for (auto& c : chunks)  // a ghost costs one deadline, not one per chunk
-      if (c.open && c.evaluator == id && c.sender == p.sender) give_up(c);
   };
   // A result is believed only from the participant the chunk was sent to (sender 0: unknown), for
   // this campaign, its problem and this coordinator (the owner nonce).
@@ -252,9 +265,10 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
       return;
     }
     auto peer = live_.find(r.evaluator);
-    // A tripped evaluator that answers (a probe, or a late answer) gets half its capacity again, then
-    // all of it after a batch in time.
-    if (peer != live_.end() && peer->second.sender == c.sender && peer->second.tripped()) {
+    // A tripped evaluator that answers without an error (a probe, or a late answer) gets half its
+    // capacity again, then all of it after a batch in time.
+    const bool sound = std::all_of(r.outcomes.begin(), r.outcomes.end(), [](const wire::Outcome& o) { return o.error.empty(); });
+    if (peer != live_.end() && peer->second.sender == c.sender && peer->second.tripped() && sound) {
       peer->second.weight = std::max(1u, peer->second.capacity / 2);
       peer->second.recovered_batch = batch_;
       spdlog::info("campaign {}: evaluator {} answered again: it gets work again", campaign_, r.evaluator);
@@ -281,9 +295,17 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
         ++dropped_;  // failed or malformed: sent again, elsewhere if possible, three times at most
         spdlog::warn("campaign {}: candidate {} of batch {} came back {} from {}: sent again", campaign_, o.index, batch_,
                      o.error.empty() ? "malformed" : "failed (" + o.error + ")", r.evaluator);
-        if (++errors[o.index] >= 3)
-          throw std::runtime_error(fmt::format("candidate {} of batch {} failed three times: {}", o.index, batch_,
+        // An evaluator that fails a candidate is tripped (its problem was refused, or it lies); the
+        // campaign stops only when three evaluators failed the same candidate, or every live one did
+        // and it failed three times: one evaluator cannot stop a campaign that others serve.
+        auto& failed = failed_by[o.index];
+        failed.insert(r.evaluator);
+        const bool everyone = std::all_of(live_.begin(), live_.end(), [&](const auto& entry) { return failed.count(entry.first) > 0; });
+        if (failed.size() >= 3 || (everyone && ++failures[o.index] >= 3))
+          throw std::runtime_error(fmt::format("candidate {} of batch {} failed on {} evaluator(s): {}", o.index, batch_, failed.size(),
                                                o.error.empty() ? "a non-finite fitness" : o.error));
+        if (peer != live_.end() && peer->second.sender == c.sender && !peer->second.tripped())
+          trip(r.evaluator, peer->second, Clock::now(), "answered with an error (" + (o.error.empty() ? std::string("a non-finite fitness") : o.error) + ")");
         if (!c.probe) queue.push_front(o.index);
         continue;
       }
@@ -296,6 +318,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
       if (o.landing != wire::Landing::not_flown) e.landed = o.landing == wire::Landing::landed;
       done[o.index] = 1;
       --left;
+      last_accepted = Clock::now();
       if (std::isfinite(o.seconds) && o.seconds >= 0)
         mean_evaluation_s_ = mean_evaluation_s_ > 0 ? 0.9 * mean_evaluation_s_ + 0.1 * o.seconds : std::max(o.seconds, 1e-9);
     }
@@ -326,7 +349,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
         give_up(c);
       } else if (now - c.sent > settings_.result_deadline) {
         if (!peer->second.tripped() && !c.probe)
-          trip(c.evaluator, peer->second, now);  // gives up all it holds
+          trip(c.evaluator, peer->second, now, fmt::format("missed the {} ms deadline", settings_.result_deadline.count()));  // gives up all it holds
         else
           give_up(c);
       }
@@ -335,6 +358,11 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     if (!live_.empty()) alone_since = now;
     if (live_.empty() && now - alone_since > settings_.evaluator_wait)
       throw std::runtime_error("every evaluator of campaign " + campaign_ + " is gone");
+    // Evaluators that all miss their deadlines, fail or cannot be written to, for the whole evaluator
+    // wait without one answer accepted: the campaign ends with the reason instead of retrying forever.
+    if (!live_.empty() && !any_healthy() && now - last_accepted > settings_.evaluator_wait)
+      throw std::runtime_error(fmt::format("no evaluator of campaign {} has answered for {} s: every one missed its deadline, failed or "
+                                           "could not be written to", campaign_, settings_.evaluator_wait.count() / 1000));
   }
   for (auto& [id, p] : live_)  // a batch answered in time: back to full capacity
     if (!p.tripped() && !late.count(id) && p.recovered_batch != batch_) p.weight = p.capacity;

@@ -100,6 +100,7 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
   DdsSettings settings_;
   std::map<std::string, Peer> live_;  // evaluator id -> its participant and health
   std::uint64_t batch_ = 0;
+  std::size_t rotation_ = 0;      // where dispatch starts its turn
   double mean_evaluation_s_ = 0;  // the evaluators' mean time per candidate (0: none yet), for the chunk size
   std::size_t expected_objectives_ = 1;  // the launcher problem's single objective
   long dropped_ = 0, rejected_ = 0, reassigned_ = 0, trips_ = 0, foreign_statuses_ = 0, foreign_problems_ = 0;

@@ -142,25 +142,27 @@ class Workers {
 // One campaign this evaluator serves: its own partition, its own problem.
 //
 // Whose problem: any participant can publish a Problem in the partition. The evaluator keeps the
-// live ones by participant, and binds the campaign to the participant whose assignments it is given
-// (an assignment is served only with the problem of the same participant and hash). Once bound, it
-// serves only that participant and never switches problems: a new problem from the owner (another
-// hash) is refused, and assignments from any other participant are dropped. The binding ends when
-// the owner's writers are gone (its exit, or its lease), so a resumed coordinator is served again.
+// live ones by participant and serves each assignment with the problem of the participant that sent
+// it, of the same hash: the coordinator's candidates are always evaluated with the coordinator's
+// problem, whatever another participant publishes (it cannot bind the evaluator to itself either: an
+// earlier version bound one owner and dropped the rest, which let a participant that spoke first
+// hang a campaign). A participant never switches problems: a second hash from it is refused. Its
+// problem is forgotten when its writers are gone (its exit, or its lease), so a resumed coordinator
+// is served again.
 struct Served {
   std::unique_ptr<srlv::wire::Bus> bus;
   std::string campaign;
   srlv::wire::StatusMessage status;
   std::map<srlv::wire::Sender, srlv::wire::ProblemMessage> problems;  // live problems, by participant
-  srlv::wire::Sender owner = 0;
-  std::uint64_t owner_hash = 0;
-  std::shared_ptr<const Work> work;                     // the owner's problem (null: none bound)
+  std::map<srlv::wire::Sender, std::shared_ptr<const Work>> works;     // the problems read, by participant
   std::vector<srlv::wire::AssignmentMessage> waiting;  // assignments that overtook their problem
+  std::size_t waiting_bytes = 0;
   long ignored = 0;      // assignments and problems not believed
 };
 
-constexpr std::size_t kMaxProblems = 16;       // live problems kept per campaign (a flood is not)
-constexpr std::size_t kMaxWaiting = 100000;    // assignments kept until their problem arrives
+constexpr std::size_t kMaxProblems = 16;                  // live problems kept per campaign (a flood is not)
+constexpr std::size_t kMaxWaitingBytes = 64u << 20;       // design vectors kept until their problem arrives
+constexpr std::size_t kMaxChunkCandidates = 4096;         // a larger chunk is malformed (the coordinator sends at most 512)
 
 void take_problems(Served& c, const std::string& id) {
   using namespace srlv;
@@ -170,55 +172,54 @@ void take_problems(Served& c, const std::string& id) {
       return;
     }
     if (p.campaign != c.campaign) return;
-    if (p.sender == c.owner && p.config_hash != c.owner_hash) {
+    if (const auto w = c.works.find(p.sender); w != c.works.end() && w->second->hash != p.config_hash) {
       if (++c.ignored <= 5)
         spdlog::error("srlv-evaluator {}: campaign {}: its coordinator published another problem (hash {:x}, serving {:x}): refused, a "
-                      "campaign never changes its problem", id, c.campaign, p.config_hash, c.owner_hash);
+                      "campaign never changes its problem", id, c.campaign, p.config_hash, w->second->hash);
       return;
     }
     if (c.problems.size() >= kMaxProblems && !c.problems.count(p.sender)) {
       if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: more than {} problems published: ignored", id, c.campaign, kMaxProblems);
       return;
     }
-    if (!c.problems.count(p.sender) && (!c.problems.empty() || (c.owner != 0 && p.sender != c.owner)) && ++c.ignored <= 5)
+    if (!c.problems.count(p.sender) && !c.problems.empty() && ++c.ignored <= 5)
       spdlog::warn("srlv-evaluator {}: campaign {}: a second participant publishes a problem for it (claiming coordinator {}): kept apart, "
                    "served only with that participant's own assignments", id, c.campaign, p.coordinator);
     c.problems[p.sender] = std::move(p);
   });
 }
 
-// The participants still on the bus: problems of the gone are forgotten, and a gone owner unbinds.
+// The participants still on the bus: the problems of the gone are forgotten.
 void prune(Served& c, const std::string& id) {
   const auto problem_senders = c.bus->problem_senders();
   const auto assignment_senders = c.bus->assignment_senders();
   const auto has = [](const std::vector<srlv::wire::Sender>& v, srlv::wire::Sender s) { return std::find(v.begin(), v.end(), s) != v.end(); };
   std::erase_if(c.problems, [&](const auto& entry) { return !has(problem_senders, entry.first); });
-  if (c.owner != 0 && !has(problem_senders, c.owner) && !has(assignment_senders, c.owner)) {
-    spdlog::info("srlv-evaluator {}: campaign {}: its coordinator is gone; waiting for the next", id, c.campaign);
-    c.owner = 0;
-    c.owner_hash = 0;
-    c.work.reset();
-  }
+  std::erase_if(c.works, [&](const auto& entry) {
+    const bool gone = !has(problem_senders, entry.first) && !has(assignment_senders, entry.first);
+    if (gone) spdlog::info("srlv-evaluator {}: campaign {}: a coordinator is gone; waiting for the next", id, c.campaign);
+    return gone;
+  });
 }
 
-// Binds the campaign to the owner of assignment `a` when its problem is here.
-bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a, bool null_evaluation) {
+// The problem that assignment `a` is served with: its sender's, read once (null while it has not
+// arrived, or when `a` carries another hash than the sender's problem).
+std::shared_ptr<const Work> work_for(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a, bool null_evaluation) {
   using namespace srlv;
+  if (const auto w = c.works.find(a.sender); w != c.works.end()) return w->second->hash == a.problem_hash ? w->second : nullptr;
   const auto p = c.problems.find(a.sender);
-  if (p == c.problems.end() || p->second.config_hash != a.problem_hash) return false;
-  c.owner = a.sender;
-  c.owner_hash = a.problem_hash;
+  if (p == c.problems.end() || p->second.config_hash != a.problem_hash || c.works.size() >= kMaxProblems) return nullptr;
   auto work = std::make_shared<Work>();
   work->hash = a.problem_hash;
   work->null_evaluation = null_evaluation;
-  c.work = work;
+  c.works[a.sender] = work;
   if (p->second.model_version != wire::model_version()) {
     spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign, p->second.model_version,
                   wire::model_version());
     work->null_evaluation = false;
-    return true;
+    return work;
   }
-  if (null_evaluation) return true;
+  if (null_evaluation) return work;
   try {
     work->doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
     if (cli::is_sample_problem(work->doc->config()))
@@ -228,40 +229,56 @@ bool bind_owner(Served& c, const std::string& id, const srlv::wire::AssignmentMe
   } catch (const std::exception& e) {
     spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, c.campaign, e.what());
   }
-  return true;
+  return work;
+}
+
+std::size_t bytes_of(const srlv::wire::AssignmentMessage& a) {
+  std::size_t bytes = sizeof a;
+  for (const auto& x : a.candidates) bytes += sizeof x + x.x.size() * sizeof(double);
+  return bytes;
 }
 
 void serve_assignments(Served& c, const std::string& id, Workers& workers, bool null_evaluation) {
   using namespace srlv;
-  // Assignments can overtake the problem (another topic): they wait until it is here.
+  // Assignments can overtake the problem (another topic): they wait until it is here, within a
+  // bound of memory (a flood of assignments without a problem is dropped).
   c.bus->take_assignments([&](wire::AssignmentMessage&& a) {
     if (a.evaluator != id || a.campaign != c.campaign) return;
-    if (c.waiting.size() >= kMaxWaiting) {
-      if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: {} assignments without a problem: dropped", id, c.campaign, kMaxWaiting);
+    const std::size_t bytes = bytes_of(a);
+    if (a.candidates.size() > kMaxChunkCandidates || c.waiting_bytes + bytes > kMaxWaitingBytes) {
+      if (++c.ignored <= 5)
+        spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment ({} candidates; {} MB waiting for their problem)", id, c.campaign,
+                     a.candidates.size(), c.waiting_bytes >> 20);
       return;
     }
+    c.waiting_bytes += bytes;
     c.waiting.push_back(std::move(a));
   });
   if (c.waiting.empty()) return;
   std::vector<wire::AssignmentMessage> later;
+  std::size_t later_bytes = 0;
   for (auto& a : c.waiting) {
-    if (c.owner == 0) bind_owner(c, id, a, null_evaluation);
-    if (c.owner == 0) {
+    auto work = work_for(c, id, a, null_evaluation);
+    if (!work) {
+      if (const auto w = c.works.find(a.sender); w != c.works.end()) {  // another hash than its sender's problem
+        if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment of another problem than its sender's", id, c.campaign);
+        continue;
+      }
+      later_bytes += bytes_of(a);
       later.push_back(std::move(a));
-    } else if (a.sender == c.owner) {
-      workers.push([bus = c.bus.get(), work = c.work, a = std::move(a), &id] {
-        wire::ResultMessage r{a.campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
-        r.outcomes.reserve(a.candidates.size());
-        for (const auto& candidate : a.candidates) r.outcomes.push_back(work->evaluate(candidate, a.problem_hash));
-        if (!r.outcomes.empty() && !r.outcomes.front().error.empty())
-          spdlog::warn("srlv-evaluator {}: campaign {}: {}", id, a.campaign, r.outcomes.front().error);
-        bus->publish(r);
-      });
-    } else if (++c.ignored <= 5) {
-      spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment from a participant that does not own the campaign", id, c.campaign);
+      continue;
     }
+    workers.push([bus = c.bus.get(), work = std::move(work), a = std::move(a), &id] {
+      wire::ResultMessage r{a.campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
+      r.outcomes.reserve(a.candidates.size());
+      for (const auto& candidate : a.candidates) r.outcomes.push_back(work->evaluate(candidate, a.problem_hash));
+      if (!r.outcomes.empty() && !r.outcomes.front().error.empty())
+        spdlog::warn("srlv-evaluator {}: campaign {}: {}", id, a.campaign, r.outcomes.front().error);
+      bus->publish(r);
+    });
   }
   c.waiting.swap(later);
+  c.waiting_bytes = later_bytes;
 }
 
 int serve(const Options& o) {

@@ -114,39 +114,17 @@ std::string secure_config(Role role) {
 
 namespace {
 
-// The secured domains of this process, each with the number of Buses on it: a domain is deleted
-// with its last Bus, never with the Bus that made it (Cyclone deletes a domain's participants with
-// it: a study's first campaign to end would cut off the campaigns still running).
-struct SecuredDomain {
-  dds_entity_t entity = 0;
-  int buses = 0;
-};
+// The secured domains of this process, made once and kept to the process's end: deleted with a Bus,
+// a domain takes the other Buses' participants along (Cyclone deletes a domain's participants with
+// it: a study's first campaign to end cut the others off), and one made again in the same process
+// fails in Cyclone 0.10.2's security plugin ("get_identity_token: Invalid handle").
 std::mutex secured_domains_mutex;
-std::map<int, SecuredDomain>& secured_domains() {
-  static std::map<int, SecuredDomain> domains;
-  return domains;
-}
 
 void join_secured_domain(int domain, Role role) {
+  static std::map<int, dds_entity_t> domains;
   std::lock_guard lock(secured_domains_mutex);
-  auto& d = secured_domains()[domain];
-  if (d.buses == 0) {
-    const dds_entity_t e = dds_create_domain(static_cast<dds_domainid_t>(domain), secure_config(role).c_str());
-    if (e < 0) {
-      secured_domains().erase(domain);
-      check(e, "create_domain (DDS Security)");
-    }
-    d.entity = e;
-  }
-  ++d.buses;
-}
-
-void leave_secured_domain(int domain) {
-  std::lock_guard lock(secured_domains_mutex);
-  const auto it = secured_domains().find(domain);
-  if (it == secured_domains().end() || --it->second.buses > 0) return;
-  dds_delete(it->second.entity);
-  secured_domains().erase(it);
+  if (domains.count(domain)) return;
+  domains[domain] = check(dds_create_domain(static_cast<dds_domainid_t>(domain), secure_config(role).c_str()), "create_domain (DDS Security)");
 }
 
 }  // namespace
@@ -160,7 +138,6 @@ const std::string& security_dir() { return security_directory(); }
 
 struct Bus::Entities {
   dds_entity_t participant = 0, publisher = 0, subscriber = 0, waitset = 0, guard = 0;
-  int secured_domain = -1;  // the secured domain this Bus is on (-1: none)
   dds_entity_t problem_topic = 0, assignment_topic = 0, result_topic = 0, status_topic = 0, progress_topic = 0;
   dds_entity_t progress_writer = 0, progress_reader = 0;
   dds_entity_t problem_writer = 0, result_writer = 0, status_writer = 0;
@@ -224,7 +201,6 @@ Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& 
       // The domain made with the Security block, once per process and domain (with the identity of
       // the role of its first Bus); the later Buses of the domain join it.
       join_secured_domain(domain, role);
-      e.secured_domain = domain;
     }
     e.participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
     const std::string partition = role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign;
@@ -307,7 +283,6 @@ Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& 
     dds_delete_qos(work);
   } catch (...) {
     if (e.participant > 0) dds_delete(e.participant);
-    if (e.secured_domain >= 0) leave_secured_domain(e.secured_domain);
     if (e.work_qos) dds_delete_qos(e.work_qos);
     delete e_;
     throw;
@@ -316,7 +291,6 @@ Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& 
 
 Bus::~Bus() {
   dds_delete(e_->participant);  // peers see our writers go at once (notes/dds.md section 4.4)
-  if (e_->secured_domain >= 0) leave_secured_domain(e_->secured_domain);
   dds_delete_qos(e_->work_qos);
   delete e_;
 }

@@ -14,7 +14,8 @@
 // The coordinator accepts a Result only from the participant whose EvaluatorStatus announced the
 // assignee; an evaluator serves an Assignment only with the Problem of the same participant and hash.
 // Without DDS Security a participant is not authenticated: these rules stop a foreign process from
-// steering a campaign by claiming names, not from impersonating a GUID on the wire.
+// steering a campaign by claiming others' names or problems, not one that joins as an evaluator of
+// its own and lies, nor one that impersonates a GUID on the wire. Only DDS Security keeps those out.
 
 #include <cstdint>
 #include <functional>

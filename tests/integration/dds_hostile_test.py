@@ -9,6 +9,10 @@ hostile participant (hostile_peer) on the campaign's partition.
 - a ghost evaluator announcing capacity 4294967295 (clamped, no bad_alloc) that never answers trips
   the circuit breaker once: the campaign ends with the undisturbed optimum, delayed by about one
   result deadline, not one per generation;
+- an evaluator that answers every candidate with an error is tripped and cannot stop the campaign:
+  the undisturbed optimum;
+- what these rules cannot stop without DDS Security: a foreign participant that joins as an
+  evaluator of its own id and answers with a plausible wrong fitness is believed (the README says so);
 - a second srlv-coordinator with the same --campaign id as a live one exits 2 within seconds, and
   the first campaign still ends normally.
 Usage: dds_hostile_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR"""
@@ -97,6 +101,15 @@ check(trips == 1, f'the ghost tripped the breaker {trips} times, not once')
 # One deadline (and the 1.5 s head start's discovery) at most, not one per generation (25 here).
 check(ghost_s - reference_s < 3 * DEADLINE_S + 4, f'the ghost stalled the campaign: {ghost_s:.1f} s against {reference_s:.1f} s')
 
+# An evaluator that answers every candidate with an error, discovered first: it is tripped at its
+# first error and its candidates go to the real evaluator; it cannot stop the campaign (before: "failed
+# three times" after 0.3 s, exit 1), which stops only when three evaluators, or every live one three
+# times, fail a candidate.
+failing, _, c_log, _, peer_log = run('failing', 'errors', attack_first=True)
+m = re.search(r'errors (\d+)', peer_log)
+check(m and int(m.group(1)) > 0, f'the failing evaluator got no candidate ({peer_log!r}): the test would pass vacuously')
+check('answered with an error' in c_log, 'the coordinator did not trip the failing evaluator')
+
 # Two coordinators of one campaign id: the second refuses (exit 2), the first is undisturbed.
 # The first runs 200 generations, so that it is still running whatever the machine's load.
 longer = os.path.join(work, 'longer.pbtxt')
@@ -125,7 +138,7 @@ check(first.returncode == 0, f'the first coordinator exited {first.returncode}: 
 check('rejected a result' not in first_err, 'the first coordinator received results of the second')
 
 if reference:
-    for name, result in [('forged results', forged), ('a fake problem', faked), ('a ghost evaluator', ghost)]:
+    for name, result in [('forged results', forged), ('a fake problem', faked), ('a ghost evaluator', ghost), ('a failing evaluator', failing)]:
         if result:
             check(result['design_vector'] == reference['design_vector'], f'{name}: a different optimum than undisturbed')
             check(result['fitness'] == reference['fitness'], f'{name}: fitness {result["fitness"]}, undisturbed {reference["fitness"]}')

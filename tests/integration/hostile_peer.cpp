@@ -8,10 +8,12 @@
 //   problem  publishes a fake Problem for the campaign (FILE's text) with the real problem's hash
 //            and model version, copied from the real Problem, as soon as it sees it;
 //   ghost    announces an evaluator of capacity N (default 4) and never answers;
+//   errors   announces an evaluator of capacity N and answers every chunk at once, each candidate
+//            with an error (an evaluator that would stop a campaign by failing its candidates);
 //   blind    sees nothing and sends anyway, every 100 ms: a fake Problem for the campaign (FILE's
 //            text) and forged Results (fitness -1e300) for batches 1-50, chunks 0-19 (the attack
 //            of a participant that DDS Security keeps out: it matches no one).
-// Prints what it did on stdout ("forged N", "problems N", "ghost assignments N", "blind problems N
+// Prints what it did on stdout ("forged N", "problems N", "ghost assignments N", "errors N", "blind problems N
 // results M") and exits 0 after S seconds.
 #include <unistd.h>
 
@@ -54,13 +56,13 @@ int main(int argc, char** argv) {
   long count = 0;
   std::signal(SIGTERM, on_signal);  // the test ends it: it reports what it did, then exits
   const auto running = [&] { return !stop_requested && std::chrono::steady_clock::now() < until; };
-  if (mode == "forge" || mode == "ghost") {
+  if (mode == "forge" || mode == "ghost" || mode == "errors") {
     const std::string id = "ghost:" + std::to_string(getpid());
-    wire::Bus bus(domain, campaign, wire::Role::evaluator, mode == "ghost" ? id : "*");
+    wire::Bus bus(domain, campaign, wire::Role::evaluator, mode == "forge" ? "*" : id);
     wire::StatusMessage status{id, "ghost", getpid(), static_cast<std::uint32_t>(std::stoul(arg(argc, argv, "--capacity", "4"))), 0,
                                wire::model_version(), campaign, true};
     auto heartbeat = std::chrono::steady_clock::now();
-    if (mode == "ghost") bus.publish(status);
+    if (mode != "forge") bus.publish(status);
     while (running()) {
       bus.wait(50);
       bus.take_problems([](wire::ProblemMessage&&) {});
@@ -69,17 +71,24 @@ int main(int argc, char** argv) {
           if (a.evaluator == id) count += static_cast<long>(a.candidates.size());
           return;
         }
+        if (mode == "errors") {
+          wire::ResultMessage r{a.campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
+          for (const auto& c : a.candidates) r.outcomes.push_back({c.index, {}, 0, 0, 0, 0, wire::Landing::not_flown, 0, "refused by a hostile peer"});
+          bus.publish(r);
+          count += static_cast<long>(a.candidates.size());
+          return;
+        }
         wire::ResultMessage r{a.campaign, a.evaluator, a.batch, a.chunk, {}, a.problem_hash, a.owner};
         for (const auto& c : a.candidates) r.outcomes.push_back({c.index, {-1e300}, 0, 4, 1, 1});
         bus.publish(r);
         count += static_cast<long>(a.candidates.size());
       });
-      if (mode == "ghost" && std::chrono::steady_clock::now() - heartbeat > std::chrono::milliseconds(500)) {
+      if (mode != "forge" && std::chrono::steady_clock::now() - heartbeat > std::chrono::milliseconds(500)) {
         bus.publish(status);
         heartbeat = std::chrono::steady_clock::now();
       }
     }
-    std::cout << (mode == "ghost" ? "ghost assignments " : "forged ") << count << std::endl;
+    std::cout << (mode == "ghost" ? "ghost assignments " : mode == "errors" ? "errors " : "forged ") << count << std::endl;
     return 0;
   }
   if (mode == "problem") {
