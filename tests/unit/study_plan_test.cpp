@@ -21,6 +21,16 @@ study::StudyPlan plan(const std::string& text) {
   return study::plan_study(text, "s.pbtxt", [](const std::string&) { return std::string(kBase); });
 }
 
+// The message of the ConfigError that planning `text` throws ("no error" when it plans).
+std::string plan_error(const std::string& text) {
+  try {
+    plan(text);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(StudyPlan, MatrixIsTheCartesianProductInAxisOrder) {
   const auto p = plan(R"(base: "b"
 axis { name: "a" level { name: "x" } level { name: "y" set { path: "mission.payload_mass_kg" value: "100" } } }
@@ -90,14 +100,7 @@ TEST(StudyPlan, OverridesSetEveryScalarKindAndCheckItsRange) {
 }
 
 TEST(StudyPlan, BadOverridesNameTheFileLineAndPath) {
-  const auto error = [](const std::string& text) {
-    try {
-      plan(text);
-    } catch (const config::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto error = plan_error;
   EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\"\n set { path: \"reuse.moda\" value: \"DRL\" } }"),
             "s.pbtxt:3: reuse.moda: unknown field 'moda' in Reuse");
   EXPECT_EQ(error("base: \"b\"\nvariant { name: \"v\" set { path: \"stage[0].engines\" value: \"2.5\" } }"),
@@ -114,14 +117,7 @@ TEST(StudyPlan, BadOverridesNameTheFileLineAndPath) {
 // Mission.payload_mass_kg [0.001, 1e6], Parameter values within the holder's range, NaN and inf
 // refused everywhere), each error at the override's line with the field's path.
 TEST(StudyPlan, OverridesOutOfTheConfigRangesNameTheFileLineAndField) {
-  const auto error = [](const std::string& text) {
-    try {
-      plan(text);
-    } catch (const config::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto error = plan_error;
   const auto variant = [](const std::string& set) { return "base: \"b\"\nvariant { name: \"v\"\n  " + set + " }\n"; };
   EXPECT_EQ(error(variant(R"(set { path: "stage[0].engines" value: "65" })")),
             "s.pbtxt:3: stage[0].engines: 65 is out of range: must be in [1, 64] (engines of a stage (Electron: 9))");
