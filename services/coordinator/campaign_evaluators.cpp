@@ -292,7 +292,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
       bool finite = o.objectives.size() == expected_objectives_ && std::isfinite(o.violation);  // the wrong size is malformed
       for (double v : o.objectives) finite = finite && std::isfinite(v);
       if (!o.error.empty() || !finite) {
-        ++dropped_;  // failed or malformed: sent again, elsewhere if possible, three times at most
+        ++dropped_;  // failed or malformed: sent again (its evaluator tripped, so elsewhere when another lives)
         spdlog::warn("campaign {}: candidate {} of batch {} came back {} from {}: sent again", campaign_, o.index, batch_,
                      o.error.empty() ? "malformed" : "failed (" + o.error + ")", r.evaluator);
         // An evaluator that fails a candidate is tripped (its problem was refused, or it lies); the
