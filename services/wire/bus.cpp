@@ -114,17 +114,34 @@ std::string secure_config(Role role) {
 
 namespace {
 
-// The secured domains of this process, made once and kept to the process's end: deleted with a Bus,
-// a domain takes the other Buses' participants along (Cyclone deletes a domain's participants with
-// it: a study's first campaign to end cut the others off), and one made again in the same process
-// fails in Cyclone 0.10.2's security plugin ("get_identity_token: Invalid handle").
+// The secured domains of this process, made once, each with a participant of its own that keeps it
+// to the process's exit (then deleted, before the library's own teardown). Cyclone 0.10.2 needs both:
+// a domain deleted with a Bus takes the other Buses' participants along (a study's first campaign to
+// end cut the others off), and once the last participant of a secured domain is gone, a new one
+// fails in the security plugin ("get_identity_token: Invalid handle": a sweep's second campaign).
 std::mutex secured_domains_mutex;
+std::map<int, dds_entity_t>& secured_domains() {
+  static std::map<int, dds_entity_t> domains;
+  return domains;
+}
+
+void delete_secured_domains() {
+  std::lock_guard lock(secured_domains_mutex);
+  for (const auto& [id, domain] : secured_domains()) dds_delete(domain);
+  secured_domains().clear();
+}
 
 void join_secured_domain(int domain, Role role) {
-  static std::map<int, dds_entity_t> domains;
   std::lock_guard lock(secured_domains_mutex);
+  auto& domains = secured_domains();
   if (domains.count(domain)) return;
-  domains[domain] = check(dds_create_domain(static_cast<dds_domainid_t>(domain), secure_config(role).c_str()), "create_domain (DDS Security)");
+  const dds_entity_t d = check(dds_create_domain(static_cast<dds_domainid_t>(domain), secure_config(role).c_str()), "create_domain (DDS Security)");
+  if (const dds_entity_t keeper = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr); keeper < 0) {
+    dds_delete(d);
+    check(keeper, "create_participant (DDS Security)");
+  }
+  if (domains.empty()) std::atexit(delete_secured_domains);
+  domains[domain] = d;
 }
 
 }  // namespace
