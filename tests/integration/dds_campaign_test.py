@@ -89,7 +89,7 @@ one, two = finish('one-evaluator', out1, p1), finish('two-evaluators', out2, p2)
 # The monitor sees a running campaign and its evaluators (srlv-monitor --once --json).
 monitor = os.path.join(os.path.dirname(srlv), 'srlv-monitor')
 longer = os.path.join(work, 'longer.pbtxt')
-open(longer, 'w').write(config.replace('generations: 60', 'generations: 400'))
+open(longer, 'w').write(config.replace('generations: 60', 'generations: 4000'))  # stopped once the monitor has seen it
 watched_domain = str(random.randint(20, 220))
 out_w, p_w = start('watched', 2, watched_domain, longer)
 deadline = time.time() + 60

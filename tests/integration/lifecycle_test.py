@@ -80,13 +80,18 @@ for k in range(10):
         check(False, f'early config error, run {k}: hung')
 
 # A stopped evaluator: the campaign goes on without it and the results are written; the child is killed.
+# 300 generations (a few seconds over 2 processes), so that the campaign is still running when the
+# evaluator is stopped, against a threads run of the same budget.
+long_out, r, _ = optimize('threads-long', '--evaluators', '0', '--generations', '300')
+check(r.returncode == 0, f'the long threads run exited {r.returncode}: {r.stderr[-300:]}')
+long_reference = optimum(long_out)
 stopped_out = os.path.join(work, 'stopped')
-p = subprocess.Popen([srlv, 'optimize', '--config', problem, '--out', stopped_out, '--evaluators', '2', '--domain', str(next(domains)), '--quiet'],
-                     env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+p = subprocess.Popen([srlv, 'optimize', '--config', problem, '--out', stopped_out, '--evaluators', '2', '--domain', str(next(domains)), '--quiet',
+                      '--generations', '300'], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 deadline = time.time() + 60
 while (not os.path.exists(os.path.join(stopped_out, 'generations.csv')) or len(children_of(p.pid)) < 2) and time.time() < deadline:
     time.sleep(0.05)
-time.sleep(0.5)
+time.sleep(0.2)
 kids = children_of(p.pid)
 check(len(kids) == 2, f'{len(kids)} evaluator processes, not 2')
 if kids:
@@ -104,7 +109,7 @@ for k in kids:
     alive = os.path.exists(f'/proc/{k}') and open(f'/proc/{k}/stat').read().rsplit(')', 1)[1].split()[0] != 'Z'
     check(not alive, f'evaluator {k} left behind')
 stopped = optimum(stopped_out)
-check(stopped is not None and reference is not None and stopped['design_vector'] == reference['design_vector'],
+check(stopped is not None and long_reference is not None and stopped['design_vector'] == long_reference['design_vector'],
       'a stopped evaluator: a different optimum than the threads run')
 
 # A full disk: the write fails, the checkpoint stays whole, --resume ends on the same optimum.
