@@ -37,7 +37,7 @@ def domain():
 
 DEADLINE_S = 1.0
 base = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
-base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 10 generations: 25 seed: 5 migration_interval: 5 }', base, count=1)
+base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 10 generations: 80 seed: 5 migration_interval: 5 }', base, count=1)
 base = re.sub(r'reuse_optimizer \{[^}]*\}', 'reuse_optimizer { algorithm: "IHS" memory_size: 10 improvisations: 16 batch: 8 }', base)
 base += f'\nservice {{ result_deadline_s: {DEADLINE_S} evaluator_wait_s: 60 }}\n'
 problem = os.path.join(work, 'problem.pbtxt')
@@ -111,9 +111,9 @@ check(m and int(m.group(1)) > 0, f'the failing evaluator got no candidate ({peer
 check('answered with an error' in c_log, 'the coordinator did not trip the failing evaluator')
 
 # Two coordinators of one campaign id: the second refuses (exit 2), the first is undisturbed.
-# The first runs 200 generations, so that it is still running whatever the machine's load.
+# The first runs 600 generations, so that it is still running whatever the machine's load.
 longer = os.path.join(work, 'longer.pbtxt')
-open(longer, 'w').write(base.replace('generations: 25', 'generations: 200'))
+open(longer, 'w').write(base.replace('generations: 80', 'generations: 600'))
 d, campaign = domain(), f'shared-{os.getpid()}'
 first = popen([coordinator, '--config', longer, '--out', os.path.join(work, 'first'), '--campaign', campaign, '--domain', d, '--quiet'])
 e = popen([evaluator, '--campaign', campaign, '--domain', d, '--threads', '1'])

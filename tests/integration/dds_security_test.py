@@ -38,7 +38,7 @@ security = os.path.join(work, 'security')
 subprocess.run([os.path.join(deploy, 'security', 'make-security.sh'), security], check=True, capture_output=True, timeout=120)
 
 base = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
-base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 10 generations: 30 seed: 7 migration_interval: 4 }', base, count=1)
+base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 10 generations: 100 seed: 7 migration_interval: 4 }', base, count=1)
 base = re.sub(r'reuse_optimizer \{[^}]*\}', 'reuse_optimizer { algorithm: "IHS" memory_size: 10 improvisations: 16 batch: 8 }', base)
 base += '\nservice { result_deadline_s: 5 evaluator_wait_s: 60 }\n'
 problem = os.path.join(work, 'problem.pbtxt')
