@@ -141,7 +141,8 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   for (std::uint32_t i = 0; i < n; ++i) queue.push_back(i);
   std::vector<char> done(n, 0);
   std::vector<std::set<std::string>> failed_by(n);  // the evaluators that answered a candidate with an error
-  std::vector<int> failures(n, 0);                   // its failures while every live evaluator had failed it
+  std::vector<std::uint32_t> held;                   // failed candidates, until an evaluator that has not failed them lives
+  std::string last_error;
   std::size_t left = n;
   auto last_accepted = Clock::now();  // when a result was last accepted
   std::vector<optim::Fitness> out(n);
@@ -182,11 +183,16 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     if (!probe) ++p.in_flight;
     return true;
   };
-  // Closes a chunk; its candidates not done wait again.
-  const auto give_up = [&](Chunk& c) {
+  // Closes a chunk (answered or given up): its evaluator has room for another.
+  const auto close = [&](Chunk& c) {
+    if (!c.open) return;
     c.open = false;
     if (const auto peer = live_.find(c.evaluator); peer != live_.end() && peer->second.sender == c.sender && !c.probe && peer->second.in_flight > 0)
       --peer->second.in_flight;
+  };
+  // Gives a chunk up: closed, its candidates not done wait again.
+  const auto give_up = [&](Chunk& c) {
+    close(c);
     if (c.probe) return;
     for (auto i : c.indices)
       if (!done[i]) {
@@ -273,10 +279,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
       peer->second.recovered_batch = batch_;
       spdlog::info("campaign {}: evaluator {} answered again: it gets work again", campaign_, r.evaluator);
     }
-    if (c.open) {
-      c.open = false;
-      if (peer != live_.end() && peer->second.sender == c.sender && !c.probe && peer->second.in_flight > 0) --peer->second.in_flight;
-    }
+    close(c);
     std::vector<char> answered(c.indices.size(), 0);
     for (auto& o : r.outcomes) {
       const auto at = std::lower_bound(c.indices.begin(), c.indices.end(), o.index);
@@ -293,20 +296,22 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
       for (double v : o.objectives) finite = finite && std::isfinite(v);
       if (!o.error.empty() || !finite) {
         ++dropped_;  // failed or malformed: sent again (its evaluator tripped, so elsewhere when another lives)
-        spdlog::warn("campaign {}: candidate {} of batch {} came back {} from {}: sent again", campaign_, o.index, batch_,
-                     o.error.empty() ? "malformed" : "failed (" + o.error + ")", r.evaluator);
-        // An evaluator that fails a candidate is tripped (its problem was refused, or it lies); the
-        // campaign stops only when three evaluators failed the same candidate, or every live one did
-        // and it failed three times: one evaluator cannot stop a campaign that others serve.
+        if (dropped_ <= 20)
+          spdlog::warn("campaign {}: candidate {} of batch {} came back {} from {}: sent again", campaign_, o.index, batch_,
+                       o.error.empty() ? "malformed" : "failed (" + o.error + ")", r.evaluator);
+        // An evaluator that fails a candidate is tripped (its problem was refused, or it lies). The
+        // candidate goes to an evaluator that has not failed it, and waits for one when every live
+        // evaluator has (the campaign then ends after the evaluator wait, with this error); it stops
+        // the campaign at once only when three evaluators failed it: one evaluator cannot stop a
+        // campaign that others serve, nor one that spoke before the others joined.
+        last_error = o.error.empty() ? "a non-finite fitness" : o.error;
         auto& failed = failed_by[o.index];
         failed.insert(r.evaluator);
-        const bool everyone = std::all_of(live_.begin(), live_.end(), [&](const auto& entry) { return failed.count(entry.first) > 0; });
-        if (failed.size() >= 3 || (everyone && ++failures[o.index] >= 3))
-          throw std::runtime_error(fmt::format("candidate {} of batch {} failed on {} evaluator(s): {}", o.index, batch_, failed.size(),
-                                               o.error.empty() ? "a non-finite fitness" : o.error));
+        if (failed.size() >= 3)
+          throw std::runtime_error(fmt::format("candidate {} of batch {} failed on {} evaluators: {}", o.index, batch_, failed.size(), last_error));
         if (peer != live_.end() && peer->second.sender == c.sender && !peer->second.tripped())
-          trip(r.evaluator, peer->second, Clock::now(), "answered with an error (" + (o.error.empty() ? std::string("a non-finite fitness") : o.error) + ")");
-        if (!c.probe) queue.push_front(o.index);
+          trip(r.evaluator, peer->second, Clock::now(), "answered with an error (" + last_error + ")");
+        if (!c.probe) held.push_back(o.index);
         continue;
       }
       out[o.index] = {o.objectives, o.violation};
@@ -354,6 +359,11 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
           give_up(c);
       }
     }
+    std::erase_if(held, [&](std::uint32_t i) {
+      const bool someone = std::any_of(live_.begin(), live_.end(), [&](const auto& entry) { return !failed_by[i].count(entry.first); });
+      if (someone && !done[i]) queue.push_front(i);
+      return someone || done[i];
+    });
     if (left > 0) dispatch();
     if (!live_.empty()) alone_since = now;
     if (live_.empty() && now - alone_since > settings_.evaluator_wait)
@@ -362,7 +372,8 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
     // wait without one answer accepted: the campaign ends with the reason instead of retrying forever.
     if (!live_.empty() && !any_healthy() && now - last_accepted > settings_.evaluator_wait)
       throw std::runtime_error(fmt::format("no evaluator of campaign {} has answered for {} s: every one missed its deadline, failed or "
-                                           "could not be written to", campaign_, settings_.evaluator_wait.count() / 1000));
+                                           "could not be written to{}", campaign_, settings_.evaluator_wait.count() / 1000,
+                                           last_error.empty() ? "" : " (the last failure: " + last_error + ")"));
   }
   for (auto& [id, p] : live_)  // a batch answered in time: back to full capacity
     if (!p.tripped() && !late.count(id) && p.recovered_batch != batch_) p.weight = p.capacity;
