@@ -6,14 +6,11 @@ is left behind. Each run uses its own DDS domain and the loopback-only config of
 Usage: dds_campaign_test.py SRLV EXAMPLES_DIR DEPLOY_DIR"""
 import json, os, random, re, signal, subprocess, sys, tempfile, time
 
-srlv, examples, deploy = sys.argv[1:4]
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
-failures = []
-work = tempfile.mkdtemp(prefix='dds-campaign-')
+from dds_support import check, exit_with_failures, loopback_env
 
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+srlv, examples, deploy = sys.argv[1:4]
+env = loopback_env(deploy)
+work = tempfile.mkdtemp(prefix='dds-campaign-')
 
 # A small campaign: the reference problem, 2 islands of 10, a short return search.
 config = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
@@ -134,7 +131,4 @@ if threads:
             check(result['fitness'] == threads['fitness'], f'{name}: a different fitness than on threads')
             check(result['evaluations'] == threads['evaluations'], f'{name}: {result["evaluations"]} evaluations, not {threads["evaluations"]}')
 
-for f in failures:
-    print('FAIL:', f)
-print(f'{len(failures)} failure(s)')
-sys.exit(1 if failures else 0)
+exit_with_failures()

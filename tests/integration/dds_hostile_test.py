@@ -18,15 +18,12 @@ hostile participant (hostile_peer) on the campaign's partition.
 Usage: dds_hostile_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR"""
 import json, os, random, re, subprocess, sys, tempfile, time
 
+from dds_support import check, communicate_or_kill, exit_with_failures, loopback_env
+
 coordinator, evaluator, hostile, examples, deploy = sys.argv[1:6]
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
-failures = []
+env = loopback_env(deploy)
 work = tempfile.mkdtemp(prefix='dds-hostile-')
 used_domains = set()
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
 
 def domain():
     while True:
@@ -63,12 +60,7 @@ def run(name, attack=None, attack_first=False, capacity='4'):
     started = time.time()
     c = popen([coordinator, '--config', problem, '--out', out, '--campaign', campaign, '--domain', d, '--quiet'])
     e = popen([evaluator, '--campaign', campaign, '--domain', d, '--threads', '1'])
-    try:
-        c_out, c_err = c.communicate(timeout=240)
-    except subprocess.TimeoutExpired:
-        c.kill()
-        c_out, c_err = c.communicate()
-        check(False, f'{name}: the coordinator hung')
+    c_out, c_err = communicate_or_kill(c, 240, f'{name}: the coordinator')
     elapsed = time.time() - started
     e.terminate()
     e_out, e_err = e.communicate(timeout=30)
@@ -143,7 +135,4 @@ if reference:
             check(result['design_vector'] == reference['design_vector'], f'{name}: a different optimum than undisturbed')
             check(result['fitness'] == reference['fitness'], f'{name}: fitness {result["fitness"]}, undisturbed {reference["fitness"]}')
 print(f'undisturbed {reference_s:.1f} s, with the ghost {ghost_s:.1f} s')
-for f in failures:
-    print('FAIL:', f)
-print(f'{len(failures)} failure(s)')
-sys.exit(1 if failures else 0)
+exit_with_failures()

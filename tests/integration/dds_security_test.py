@@ -25,14 +25,11 @@ without credentials (hostile_peer blind) that sends a fake Problem and forged Re
 Usage: dds_security_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR SRLV"""
 import csv, json, os, random, re, subprocess, sys, tempfile, time
 
-coordinator, evaluator, hostile, examples, deploy, srlv = sys.argv[1:7]
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
-failures = []
-work = tempfile.mkdtemp(prefix='dds-security-')
+from dds_support import check, communicate_or_kill, exit_with_failures, loopback_env
 
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+coordinator, evaluator, hostile, examples, deploy, srlv = sys.argv[1:7]
+env = loopback_env(deploy)
+work = tempfile.mkdtemp(prefix='dds-security-')
 
 security = os.path.join(work, 'security')
 subprocess.run([os.path.join(deploy, 'security', 'make-security.sh'), security], check=True, capture_output=True, timeout=120)
@@ -69,12 +66,7 @@ def run(name, secured, attacked):
             time.sleep(0.05)
         peer = subprocess.Popen([hostile, 'blind', '--domain', d, '--campaign', campaign, '--seconds', '200', '--config', fake], env=env,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        c_out, c_err = c.communicate(timeout=240)
-    except subprocess.TimeoutExpired:
-        c.kill()
-        c_out, c_err = c.communicate()
-        check(False, f'{name}: the coordinator hung')
+    c_out, c_err = communicate_or_kill(c, 240, f'{name}: the coordinator')
     e.terminate()
     e_out, e_err = e.communicate(timeout=30)
     peer_out = ''
@@ -216,7 +208,4 @@ for d in ['231', '232']:
     r = subprocess.run([srlv, 'study', '--config', study, '--out', os.path.join(work, 'dry-' + d), '--domain', d, '--dry-run'], env=env,
                        capture_output=True, text=True, timeout=60)
     check(r.returncode == 0, f'srlv study --domain {d} without --security: exit {r.returncode}, {r.stderr[-300:]!r}')
-for f in failures:
-    print('FAIL:', f)
-print(f'{len(failures)} failure(s)')
-sys.exit(1 if failures else 0)
+exit_with_failures()

@@ -6,14 +6,11 @@ reusable rows name their expendable counterparts; bad overrides are refused with
 Each run on its own DDS domain. Usage: dds_study_test.py SRLV EXAMPLES_DIR DEPLOY_DIR"""
 import csv, json, os, random, re, signal, subprocess, sys, tempfile, time
 
-srlv, examples, deploy = sys.argv[1:4]
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
-failures = []
-work = tempfile.mkdtemp(prefix='dds-study-')
+from dds_support import check, exit_with_failures, loopback_env
 
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+srlv, examples, deploy = sys.argv[1:4]
+env = loopback_env(deploy)
+work = tempfile.mkdtemp(prefix='dds-study-')
 
 base = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
 base = re.sub(r'optimizer \{[^}]*\}', 'optimizer { algorithm: "DE" variant: JDE islands: 2 population: 5 generations: 25 seed: 3 migration_interval: 5 }', base, count=1)
@@ -137,7 +134,4 @@ for name, (count, mode) in sorted(thesis_studies.items()):
     else:
         check(not any('reuse.mode=' in line for line in lines), f'{name}: a variant changes the reuse mode: {lines}')
 
-for f in failures:
-    print('FAIL', f)
-print(f'{0 if failures else 1} passed, {1 if failures else 0} failed')
-sys.exit(1 if failures else 0)
+exit_with_failures()

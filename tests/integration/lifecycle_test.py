@@ -16,16 +16,13 @@ domain over loopback:
 Usage: lifecycle_test.py SRLV EXAMPLES_DIR DEPLOY_DIR IDL_DIR"""
 import json, os, random, re, resource, signal, subprocess, sys, tempfile, time
 
+from dds_support import check, exit_with_failures, loopback_env
+
 srlv, examples, deploy, idl = sys.argv[1:5]
 bindir = os.path.dirname(srlv)
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
-failures = []
+env = loopback_env(deploy)
 work = tempfile.mkdtemp(prefix='lifecycle-')
 domains = iter(random.sample(range(20, 220), 20))
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
 
 def children_of(pid):
     r = subprocess.run(['pgrep', '-P', str(pid)], capture_output=True, text=True)
@@ -193,7 +190,4 @@ idle.terminate()
 idle.wait(timeout=10)
 check(cpu < 0.01, f'an idle evaluator used {100 * cpu:.1f} % of a core')
 print(f'idle evaluator: {100 * cpu:.2f} % of a core over {idle_s:.0f} s')
-for f in failures:
-    print('FAIL:', f)
-print(f'{len(failures)} failure(s)')
-sys.exit(1 if failures else 0)
+exit_with_failures()
