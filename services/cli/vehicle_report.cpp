@@ -9,8 +9,6 @@
 namespace srlv::cli {
 namespace {
 
-// Sea-level pressure of the US Standard Atmosphere 1976 [Pa], for the sea-level thrust and Isp.
-constexpr double kSeaLevelPressure_Pa = 101325.0;
 
 const char* kind_name(StageKind k) { return k == StageKind::solid ? "SOLID" : "LIQUID"; }
 

@@ -105,7 +105,6 @@ Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
   // Vehicle constraints: lift-off thrust above weight (at sea level, with the flight's nozzle flow:
   // a nozzle that separates there has its separated thrust); LH2 expansion ratios within the engine
   // relations' range.
-  constexpr double kSeaLevelPressure_Pa = 101325.0;
   const Stage& first = v.stages.front();
   const double lift_off_thrust_N = first.design.engines * thrust_at_ambient(first.engine, kSeaLevelPressure_Pa, 1.0, flight.settings.nozzle_flow).thrust_N;
   if (lift_off_thrust_N <= v.gtow_kg * kStandardGravity_mps2) return infeasible("lift-off thrust below weight");

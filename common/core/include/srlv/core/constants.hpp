@@ -17,6 +17,10 @@ inline constexpr double kFeetPerMetre = 3.2808;
 
 inline constexpr double kPascalPerBar = 1.0e5;
 
+// Sea-level pressure of the US Standard Atmosphere 1976 [Pa]: where sea-level thrust and Isp are
+// quoted, and the lift-off check.
+inline constexpr double kSeaLevelPressure_Pa = 101325.0;
+
 constexpr double bar_to_Pa(double bar) { return bar * kPascalPerBar; }
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
