@@ -129,3 +129,10 @@ add_test(NAME cli_config_fuzz
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_fuzz_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli_config_fuzz PROPERTIES LABELS cli TIMEOUT 300)
 add_subdirectory(fuzz)  # the libFuzzer target, with clang only (scripts/fuzz-config.sh)
+
+# Golden regression results (tests/regression/README.md): fixed-seed answers of the reference
+# campaign, the SES-10 example and a study variant, compared with the committed goldens.
+add_test(NAME regression_goldens
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.py $<TARGET_FILE:srlv>
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden ${CMAKE_CURRENT_BINARY_DIR}/regression)
+set_tests_properties(regression_goldens PROPERTIES LABELS regression TIMEOUT 300)
