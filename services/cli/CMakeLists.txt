@@ -2,7 +2,7 @@
 # campaign library (services/coordinator) writes them into a results folder.
 add_library(srlv_reports STATIC load.cpp evaluation.cpp vehicle_report.cpp cost_report.cpp flight_report.cpp text_table.cpp version.cpp)
 target_include_directories(srlv_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(srlv_reports PUBLIC srlv_config srlv_validation nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
+target_link_libraries(srlv_reports PUBLIC srlv_problem srlv_validation nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
 # `srlv --version` and every results folder's version.txt: the project version and the git commit of the configured tree.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SRLV_GIT_COMMIT
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -1,28 +1,26 @@
 #include "evaluation.hpp"
 
 #include "load.hpp"
-#include "srlv/config/read_cost.hpp"
-#include "srlv/config/read_vehicle.hpp"
+#include "srlv/problem/evaluate.hpp"
 
 namespace srlv::cli {
 
 PricedOrInfeasible price_config(const std::string& config_path) {
   const auto doc = load_config(config_path);
-  const auto constants = config::read_model_constants(*doc);
-  const auto propellants = config::with_config_prices(*doc, PropellantCatalog::builtin());
-  const auto design = config::read_vehicle_design(*doc, propellants);
-  const auto parameters = config::read_cost_parameters(*doc);
-  const auto vehicle = build_vehicle(design, propellants, constants);
-  if (!vehicle.feasible()) return {std::nullopt, vehicle.reason()};
-  const auto cers = CerTable::builtin();
-  auto other = parameters;
-  other.convention = parameters.convention == CostConvention::thesis ? CostConvention::corrected : CostConvention::thesis;
-  PricedDesign out{design, vehicle.value(), parameters, price_vehicle(vehicle.value(), parameters, cers, propellants),
-                   MoneyConverter(parameters.currency, parameters.year), std::nullopt, price_vehicle(vehicle.value(), other, cers, propellants),
-                   vehicle_warnings(design)};
+  const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::fixed_design, problem::FlightInputsOf::none);
+  const problem::EvaluationOptions price_only{.flights = problem::Flights::none};
+  const auto priced = problem::evaluate(inputs, price_only);
+  if (!priced.built()) return {std::nullopt, priced.infeasible_reason};
+  const auto& models = inputs.models;
+  const auto& design = inputs.design.vehicle;
+  auto other = models.cost;
+  other.convention = models.cost.convention == CostConvention::thesis ? CostConvention::corrected : CostConvention::thesis;
+  PricedDesign out{design, *priced.vehicle, models.cost, *priced.cost, models.money, std::nullopt,
+                   price_vehicle(*priced.vehicle, other, models.cers, models.propellants), vehicle_warnings(design)};
   if (design.reuse.mode != ReuseMode::expendable) {
-    const auto twin = build_vehicle(expendable_twin(design), propellants, constants);
-    if (twin.feasible()) out.expendable_twin_cost = price_vehicle(twin.value(), parameters, cers, propellants);
+    auto twin = inputs.design;
+    twin.vehicle = expendable_twin(design);
+    if (const auto twin_priced = problem::evaluate(models, twin, price_only); twin_priced.built()) out.expendable_twin_cost = twin_priced.cost;
   }
   return {std::move(out), {}};
 }

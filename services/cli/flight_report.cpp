@@ -10,10 +10,8 @@
 
 #include "flight_report.hpp"
 #include "load.hpp"
-#include "srlv/config/read_cost.hpp"
-#include "srlv/config/read_flight.hpp"
-#include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/constants.hpp"
+#include "srlv/problem/evaluate.hpp"
 #include "text_table.hpp"
 
 namespace srlv::cli {
@@ -153,17 +151,13 @@ void write_histories(const std::vector<PhaseHistory>& phases, const std::filesys
 
 std::optional<FlightResult> fly_config(const std::string& config_path, const std::string& out_dir, std::string* infeasible_reason) {
   const auto doc = load_config(config_path);
-  const auto constants = config::read_model_constants(*doc);
-  const auto propellants = config::with_config_prices(*doc, PropellantCatalog::builtin());
-  const auto design = config::read_vehicle_design(*doc, propellants);
-  auto inputs = config::read_flight_inputs(*doc, design);
-  const auto vehicle = build_vehicle(design, propellants, constants);
-  if (!vehicle.feasible()) {
-    if (infeasible_reason) *infeasible_reason = vehicle.reason();
+  const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::fixed_design);
+  const auto flown = problem::evaluate(inputs, {.flights = problem::Flights::ascent_and_return, .record_history = !out_dir.empty()});
+  if (!flown.built()) {
+    if (infeasible_reason) *infeasible_reason = flown.infeasible_reason;
     return std::nullopt;
   }
-  inputs.settings.record_history = !out_dir.empty();
-  auto flight = simulate_flight(vehicle.value(), inputs.mission, inputs.plan, inputs.settings);
+  FlightResult flight{*flown.ascent, flown.descent};
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
     write_histories(flight.ascent.history, out_dir);

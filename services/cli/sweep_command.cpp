@@ -25,8 +25,8 @@
 #include "optimize.hpp"
 #include "service_arguments.hpp"
 #include "srlv/config/read_cost.hpp"
-#include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/error.hpp"
+#include "srlv/problem/evaluate.hpp"
 #include "srlv/study/sweep.hpp"
 #include "study.hpp"
 #include "version.hpp"
@@ -164,14 +164,14 @@ void print_break_even(const study::SweepReport& report) {
 
 int run_sweep(const SweepOptions& o) {
   const auto doc = load_config(o.config_path);
-  const auto propellants = config::with_config_prices(*doc, PropellantCatalog::builtin());
-  const auto design = config::read_vehicle_design(*doc, propellants);
-  const auto parameters = config::read_cost_parameters(*doc);
+  const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::fixed_design, problem::FlightInputsOf::none);
+  const auto& design = inputs.design.vehicle;
+  const auto& parameters = inputs.models.cost;
   if (design.reuse.mode == ReuseMode::expendable)
     doc->fail({{"reuse"}, {"mode"}}, "is EXPENDABLE: a sweep compares a reusable design (RTLS or DRL) with its expendable twin");
   std::optional<study::Repricer> repricer;
   try {
-    repricer.emplace(design, propellants, config::read_model_constants(*doc));
+    repricer.emplace(design, inputs.models.propellants, inputs.models.vehicle);
   } catch (const InputError& e) {
     std::cerr << "infeasible design: " << e.what() << '\n';
     return kExitFailure;

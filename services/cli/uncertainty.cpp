@@ -7,9 +7,8 @@
 #include <utility>
 
 #include "srlv/config/read_cost.hpp"
-#include "srlv/config/read_flight.hpp"
 #include "srlv/config/read_vehicle.hpp"
-#include "srlv/cost/money.hpp"
+#include "srlv/problem/evaluate.hpp"
 #include "srlv/study/study.hpp"
 #include "srlv/validation/vehicle_cases.hpp"
 
@@ -191,32 +190,29 @@ bool vehicle_depends_on(const std::vector<ParameterSource>& parameters) {
 
 DesignOutcome evaluate_design(const config::Document& doc, const CerTable& cers, bool fly) {
   DesignOutcome out;
-  const auto constants = config::read_model_constants(doc);
-  const auto propellants = config::with_config_prices(doc, PropellantCatalog::builtin());
-  const auto design = config::read_vehicle_design(doc, propellants);
-  const auto parameters = config::read_cost_parameters(doc);
-  auto vehicle = build_vehicle(design, propellants, constants);
-  if (!vehicle.feasible()) {
-    out.reason = vehicle.reason();
+  auto inputs = problem::read_problem_inputs(doc, problem::InputsOf::fixed_design,
+                                             fly ? problem::FlightInputsOf::ascent_and_return : problem::FlightInputsOf::none);
+  inputs.models.cers = cers;
+  auto e = problem::evaluate(inputs, {.flights = fly ? problem::Flights::ascent_and_return : problem::Flights::none});
+  if (!e.built()) {
+    out.reason = e.infeasible_reason;
     return out;
   }
   out.built = true;
-  const auto cost = price_vehicle(vehicle.value(), parameters, cers, propellants);
-  out.gtow_kg = vehicle.value().gtow_kg;
-  out.price_per_flight = MoneyConverter(parameters.currency, parameters.year).from_keur2015(cost.price_per_flight);
-  out.cost = cost;
+  out.gtow_kg = e.vehicle->gtow_kg;
+  out.price_per_flight = e.price_per_flight;
+  out.cost = e.cost;
   if (fly) {
-    const auto inputs = config::read_flight_inputs(doc, design);
-    const auto flight = simulate_flight(vehicle.value(), inputs.mission, inputs.plan, inputs.settings);
+    const auto& ascent = *e.ascent;
     out.flown = true;
-    out.orbit_reached = flight.ascent.orbit_reached;
-    if (!flight.ascent.orbit_reached) out.reason = flight.ascent.reason;
-    if (design.reuse.mode != ReuseMode::expendable) {
-      out.landed = flight.descent && flight.descent->landed;
-      if (!*out.landed && out.reason.empty()) out.reason = flight.descent ? flight.descent->reason : "no return flown";
+    out.orbit_reached = ascent.orbit_reached;
+    if (!ascent.orbit_reached) out.reason = ascent.reason;
+    if (inputs.design.vehicle.reuse.mode != ReuseMode::expendable) {
+      out.landed = e.descent && e.descent->landed;
+      if (!*out.landed && out.reason.empty()) out.reason = e.descent ? e.descent->reason : "no return flown";
     }
   }
-  out.vehicle = std::move(vehicle.value());
+  out.vehicle = std::move(e.vehicle);
   return out;
 }
 

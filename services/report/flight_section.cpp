@@ -9,10 +9,8 @@
 
 #include "load.hpp"
 #include "report_builder.hpp"
-#include "srlv/config/read_cost.hpp"
-#include "srlv/config/read_flight.hpp"
-#include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/constants.hpp"
+#include "srlv/problem/evaluate.hpp"
 
 namespace srlv::report {
 namespace {
@@ -83,9 +81,7 @@ FlightFacts flight_facts(const fs::path& config_path) {
   }
   try {
     const auto doc = cli::load_config(config_path.string());
-    const auto propellants = config::with_config_prices(*doc, PropellantCatalog::builtin());
-    const auto design = config::read_vehicle_design(*doc, propellants);
-    const auto inputs = config::read_flight_inputs(*doc, design, config::ReturnInputs::check);
+    const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::problem).design.flight;
     f.ascent = inputs.mission.ascent;
     f.descent = inputs.plan.descent;
     f.mode = inputs.plan.mode;

@@ -16,9 +16,10 @@ double fixed_param(const Document& doc, const Parameter& p, const FieldPath& pat
   return p.value();
 }
 
-// A parameter's value, or, when checking a problem before its campaign, the middle of its range.
-double param_value(const Document& doc, const Parameter& p, const FieldPath& path, ReturnInputs mode) {
-  if (mode != ReturnInputs::check || !(p.has_min() || p.has_max())) return fixed_param(doc, p, path);
+// A parameter's value, or, when checking a problem before its campaign or reading one to optimise, the
+// middle of its range.
+double param_value(const Document& doc, const Parameter& p, const FieldPath& path, bool free_allowed) {
+  if (!free_allowed || !(p.has_min() || p.has_max())) return fixed_param(doc, p, path);
   if (!p.has_min() || !p.has_max() || !std::isfinite(p.min()) || !std::isfinite(p.max()) || !(p.min() <= p.max()))
     doc.fail(path, "needs finite min <= max to be free");
   return (p.min() + p.max()) / 2;
@@ -39,9 +40,10 @@ PathLimits read_limits(const Document& doc, const PathConstraints& c, PathLimits
 
 }  // namespace
 
-FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs) {
+FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs, FreeParameters free) {
   const auto& cfg = doc.config();
-  const auto param = [&](const Parameter& p, const FieldPath& path) { return param_value(doc, p, path, return_inputs); };
+  const bool free_allowed = return_inputs == ReturnInputs::check || free == FreeParameters::mid_range;
+  const auto param = [&](const Parameter& p, const FieldPath& path) { return param_value(doc, p, path, free_allowed); };
   FlightInputs in;
   auto& m = in.mission;
   const auto& mc = cfg.mission();
@@ -161,14 +163,11 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   };
   if (p.mode == ::srlv::ReuseMode::rtls) {
     p.boostback_time_s = need(r.has_boostback_time_s(), r.boostback_time_s(), "boostback_time_s");
-    if (p.boostback_time_s < 0) doc.fail({{"reuse"}, {"boostback_time_s"}}, "must not be negative");
   }
   if (r.has_boostback_pitch_deg()) p.boostback_pitch_rad = deg_to_rad(param(r.boostback_pitch_deg(), {{"reuse"}, {"boostback_pitch_deg"}}));
   if (r.has_yaw_deg()) p.yaw_rad = deg_to_rad(param(r.yaw_deg(), {{"reuse"}, {"yaw_deg"}}));
   p.reentry_start_altitude_m = need(r.has_reentry_start_altitude_m(), r.reentry_start_altitude_m(), "reentry_start_altitude_m");
   p.reentry_end_altitude_m = need(r.has_reentry_end_altitude_m(), r.reentry_end_altitude_m(), "reentry_end_altitude_m");
-  if (p.reentry_end_altitude_m >= p.reentry_start_altitude_m)
-    doc.fail({{"reuse"}, {"reentry_end_altitude_m"}}, "must be below reentry_start_altitude_m");
   if (r.has_reentry_target_speed_mps()) {
     if (!(r.reentry_target_speed_mps() > 0 && std::isfinite(r.reentry_target_speed_mps())))
       doc.fail({{"reuse"}, {"reentry_target_speed_mps"}}, "must be a positive speed");
@@ -187,9 +186,9 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   }
   if (r.has_velocity_reduction_time_s()) {
     p.velocity_reduction_time_s = param(r.velocity_reduction_time_s(), {{"reuse"}, {"velocity_reduction_time_s"}});
-    if (p.velocity_reduction_time_s < 0) doc.fail({{"reuse"}, {"velocity_reduction_time_s"}}, "must not be negative");
   }
   if (r.has_landing_downrange_m()) p.landing_downrange_m = param(r.landing_downrange_m(), {{"reuse"}, {"landing_downrange_m"}});
+  if (auto fault = return_plan_fault(p)) doc.fail({{"reuse"}, {fault->field}}, fault->message);
   return in;
 }
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "srlv/core/constants.hpp"
-#include "srlv/structures/launcher_elements.hpp"
+#include "srlv/vehicle/design_rules.hpp"
 
 namespace srlv::config {
 namespace {
@@ -19,8 +19,11 @@ void check_positive(const Document& doc, const FieldPath& path, double value) {
   if (!std::isfinite(value) || value <= 0) doc.fail(path, fmt::format("must be positive, not {}", value));
 }
 
-// The value of a parameter that the vehicle needs fixed.
-double fixed_value(const Document& doc, const Parameter& p, const FieldPath& path) {
+// The value of a parameter that the vehicle needs fixed; with FreeParameters::mid_range, a free one
+// (both bounds: DesignSpace checks them) reads as the middle of its range, a placeholder that the
+// optimiser replaces with each candidate's value.
+double fixed_value(const Document& doc, const Parameter& p, const FieldPath& path, FreeParameters free) {
+  if (free == FreeParameters::mid_range && p.has_min() && p.has_max()) return (p.min() + p.max()) / 2;
   if (p.has_min() || p.has_max())
     doc.fail(path, "is free (min/max) where a fixed value is needed: give it as { value: ... } to build the vehicle");
   if (!p.has_value()) doc.fail(path, "has no value");
@@ -41,9 +44,12 @@ void override_fraction(const Document& doc, const FieldPath& path, bool has, dou
   target = value;
 }
 
+// A stage's design. Its values are checked (positive, within the propellant's data) only when every
+// parameter is fixed: a candidate's values are the optimiser's to check (build_vehicle, design_rules).
 StageDesign read_stage(const Document& doc, const Stage& s, int k, const PropellantCatalog& propellants,
-                       const StageDesign* below) {
+                       const StageDesign* below, FreeParameters free) {
   const FieldPath at = {{"stage", k}};
+  const bool check_values = free == FreeParameters::refused;
   StageDesign d;
   if (!s.has_kind()) doc.fail(at, "has no kind (LIQUID or SOLID)");
   d.kind = s.kind() == SOLID ? ::srlv::StageKind::solid : ::srlv::StageKind::liquid;
@@ -62,27 +68,30 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
 
   const auto need = [&](bool has, const Parameter& param, std::string_view name) {
     if (!has) doc.fail(at, fmt::format("has no {}", name));
-    return fixed_value(doc, param, child(at, name));
+    return fixed_value(doc, param, child(at, name), free);
+  };
+  const auto check_positive_value = [&](std::string_view name, double value) {
+    if (check_values) check_positive(doc, child(at, name), value);
   };
   const double pc_bar = need(s.has_chamber_pressure_bar(), s.chamber_pressure_bar(), "chamber_pressure_bar");
-  check_positive(doc, child(at, "chamber_pressure_bar"), pc_bar);
+  check_positive_value("chamber_pressure_bar", pc_bar);
   const auto pressures = p->chamber->chamber_pressure_range_Pa();
-  if (!pressures.contains(bar_to_Pa(pc_bar)))
+  if (check_values && !pressures.contains(bar_to_Pa(pc_bar)))
     doc.fail(child(at, "chamber_pressure_bar"),
              fmt::format("{} bar is outside the {} data ({} to {} bar)", pc_bar, d.propellant,
                          pressures.min / kPascalPerBar, pressures.max / kPascalPerBar));
   d.chamber_pressure_Pa = bar_to_Pa(pc_bar);
 
   const double pe_bar = need(s.has_exit_pressure_bar(), s.exit_pressure_bar(), "exit_pressure_bar");
-  check_positive(doc, child(at, "exit_pressure_bar"), pe_bar);
-  if (pe_bar >= pc_bar)
+  check_positive_value("exit_pressure_bar", pe_bar);
+  if (check_values && pe_bar >= pc_bar)
     doc.fail(child(at, "exit_pressure_bar"),
              fmt::format("{} bar is not below the chamber pressure {} bar: the nozzle would not expand", pe_bar, pc_bar));
   d.exit_pressure_Pa = bar_to_Pa(pe_bar);
 
   if (s.has_stage_diameter_m()) {
-    d.diameter_m = fixed_value(doc, s.stage_diameter_m(), child(at, "stage_diameter_m"));
-    check_positive(doc, child(at, "stage_diameter_m"), d.diameter_m);
+    d.diameter_m = fixed_value(doc, s.stage_diameter_m(), child(at, "stage_diameter_m"), free);
+    check_positive_value("stage_diameter_m", d.diameter_m);
   } else if (below) {
     d.diameter_m = below->diameter_m;  // an upper stage takes the diameter of the stage below (DESIGN.md)
   } else {
@@ -90,27 +99,10 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
   }
 
   d.exit_diameter_m = need(s.has_exit_diameter_m(), s.exit_diameter_m(), "exit_diameter_m");
-  check_positive(doc, child(at, "exit_diameter_m"), d.exit_diameter_m);
-  // Nozzle geometry (README, "vehicle constraints"): several engines must pack within the stage; an
-  // upper stage's nozzles must fit its interstage, which has the diameter of the stage below; the
-  // bottom stage's single nozzle may be wider than the stage (Orion 50S XL: 1.422 m on 1.275 m), a
-  // warning (vehicle_warnings).
-  const double cluster_m = engine_cluster_diameter_m(d.engines, d.exit_diameter_m);
-  if (d.engines > 1 && cluster_m > d.diameter_m)
-    doc.fail(child(at, "exit_diameter_m"),
-             fmt::format("{} nozzles of {} m do not pack within the stage diameter {} m (a ring or hexagonal pattern needs {:.3f} m)",
-                         d.engines, d.exit_diameter_m, d.diameter_m, cluster_m));
-  if (below && cluster_m > below->diameter_m)
-    doc.fail(child(at, "exit_diameter_m"),
-             fmt::format("{:.4g} m of nozzle{} does not fit the interstage, {} m across (the stage below)", cluster_m,
-                         d.engines > 1 ? "s" : "", below->diameter_m));
-
+  check_positive_value("exit_diameter_m", d.exit_diameter_m);
   d.burn_time_s = need(s.has_burn_time_s(), s.burn_time_s(), "burn_time_s");
-  check_positive(doc, child(at, "burn_time_s"), d.burn_time_s);
-  if (s.has_coast_time_s()) {
-    d.coast_time_s = fixed_value(doc, s.coast_time_s(), child(at, "coast_time_s"));
-    if (!(d.coast_time_s >= 0)) doc.fail(child(at, "coast_time_s"), "must not be negative");
-  }
+  check_positive_value("burn_time_s", d.burn_time_s);
+  if (s.has_coast_time_s()) d.coast_time_s = fixed_value(doc, s.coast_time_s(), child(at, "coast_time_s"), free);
 
   if (solid) {
     if (s.has_mixture_ratio()) doc.fail(child(at, "mixture_ratio"), "a solid stage has no mixture ratio");
@@ -118,7 +110,7 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
   } else {
     d.mixture_ratio = need(s.has_mixture_ratio(), s.mixture_ratio(), "mixture_ratio");
     const auto ratios = p->chamber->mixture_ratio_range();
-    if (!ratios.contains(d.mixture_ratio))
+    if (check_values && !ratios.contains(d.mixture_ratio))
       doc.fail(child(at, "mixture_ratio"), fmt::format("{} is outside the {} data ({} to {})", d.mixture_ratio,
                                                        d.propellant, ratios.min, ratios.max));
     if (s.has_thrust_vector_control())
@@ -217,7 +209,7 @@ VehicleModelConstants read_model_constants(const Document& doc) {
   return k;
 }
 
-VehicleDesign read_vehicle_design(const Document& doc, const PropellantCatalog& propellants) {
+VehicleDesign read_vehicle_design(const Document& doc, const PropellantCatalog& propellants, FreeParameters free) {
   const auto& cfg = doc.config();
   VehicleDesign v;
   if (!cfg.has_mission() || !cfg.mission().has_payload_mass_kg()) doc.fail({{"mission"}}, "has no payload_mass_kg");
@@ -226,7 +218,9 @@ VehicleDesign read_vehicle_design(const Document& doc, const PropellantCatalog& 
   if (cfg.stage_size() < 1 || cfg.stage_size() > 3)
     doc.fail({{"stage"}}, fmt::format("a vehicle has one to three stages, this config has {}", cfg.stage_size()));
   for (int k = 0; k < cfg.stage_size(); ++k)
-    v.stages.push_back(read_stage(doc, cfg.stage(k), k, propellants, k > 0 ? &v.stages.back() : nullptr));
+    v.stages.push_back(read_stage(doc, cfg.stage(k), k, propellants, k > 0 ? &v.stages.back() : nullptr, free));
+  if (free == FreeParameters::refused)
+    if (auto fault = design_rule_fault(v)) doc.fail({{"stage", fault->stage}, {fault->field}}, fault->message);
   v.reuse = read_reuse(doc);
   return v;
 }

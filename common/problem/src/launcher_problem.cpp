@@ -5,24 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "srlv/config/read_cost.hpp"
 #include "srlv/config/read_flight.hpp"
-#include "srlv/config/read_vehicle.hpp"
-#include "srlv/core/constants.hpp"
-#include "srlv/propulsion/nozzle_separation.hpp"
 
 namespace srlv::problem {
 
 struct LauncherProblem::Prepared {
   config::Config base;
-  std::string name;
   DesignSpace space;
   LauncherProblemSettings settings;
-  PropellantCatalog propellants;
-  VehicleModelConstants constants;
-  CostParameters cost;
-  CerTable cers;
-  MoneyConverter money;
+  ProblemInputs inputs;  // the candidates' values are placeholders, set by space.apply
 };
 
 LauncherProblemSettings launcher_settings_of(const config::Document& doc) {
@@ -31,10 +22,6 @@ LauncherProblemSettings launcher_settings_of(const config::Document& doc) {
   if (o.has_objective()) s.objective = o.objective() == config::GTOW ? ObjectiveKind::gtow : ObjectiveKind::price;
   if (o.has_formulation()) s.formulation = o.formulation() == config::CONSTRAINED ? FormulationKind::constrained : FormulationKind::piecewise;
   s.coupled_return = o.coupled_return();
-  if (o.has_max_lh2_expansion_ratio()) {
-    if (!(o.max_lh2_expansion_ratio() > 1)) doc.fail({{"optimizer"}, {"max_lh2_expansion_ratio"}}, "must be above 1");
-    s.max_lh2_expansion_ratio = o.max_lh2_expansion_ratio();
-  }
   return s;
 }
 
@@ -62,13 +49,12 @@ double orbit_not_reached_fitness(const Mission& mission, const EarthModel& earth
 }
 
 LauncherProblem::LauncherProblem(const config::Document& doc, LauncherProblemSettings settings) {
-  const auto cost = config::read_cost_parameters(doc);
-  p_ = std::make_unique<Prepared>(Prepared{doc.config(), doc.file_name(), DesignSpace(doc, settings.coupled_return ? Scope::everything : Scope::vehicle_and_ascent), settings,
-                                           config::with_config_prices(doc, PropellantCatalog::builtin()), config::read_model_constants(doc),
-                                           cost, CerTable::builtin(), MoneyConverter(cost.currency, cost.year)});
   // What the flight needs to its end (the return included) is checked now, on the config as written,
   // so that a problem lacking it is refused, with its file:line, before a campaign starts.
   config::check_flight_inputs(doc);
+  auto inputs = read_problem_inputs(doc, InputsOf::problem, settings.coupled_return ? FlightInputsOf::ascent_and_return : FlightInputsOf::ascent);
+  DesignSpace space(doc, settings.coupled_return ? Scope::everything : Scope::vehicle_and_ascent);
+  p_ = std::make_unique<Prepared>(Prepared{doc.config(), std::move(space), settings, std::move(inputs)});
 }
 
 LauncherProblem::~LauncherProblem() = default;
@@ -78,47 +64,29 @@ const LauncherProblemSettings& LauncherProblem::settings() const { return p_->se
 config::Config LauncherProblem::filled(std::span<const double> x) const { return p_->space.fill(p_->base, x); }
 
 Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
+  DesignInputs candidate = p_->inputs.design;
+  p_->space.apply(x, candidate.vehicle, candidate.flight, candidate.diameter_of_stage_below);
   const auto& s = p_->settings;
+  const EvaluationOptions options{.flights = s.coupled_return ? Flights::return_after_orbit : Flights::ascent,
+                                  .candidate = true,
+                                  .stop_at_first_violation = true};
+  return launcher_fitness(problem::evaluate(p_->inputs.models, candidate, options), candidate.flight, s);
+}
+
+Evaluation launcher_fitness(const EvaluationOutput& e, const config::FlightInputs& flight, const LauncherProblemSettings& s) {
   const bool piecewise = s.formulation == FormulationKind::piecewise;
   Evaluation out;
-  const auto infeasible = [&](std::string reason) {
+  if (!e.built()) {
     out.fitness_case = FitnessCase::infeasible_vehicle;
-    out.reason = std::move(reason);
+    out.reason = e.infeasible_reason;
     out.fitness = piecewise ? optim::Fitness{{1e6}, 0} : optim::Fitness{{0}, 1e6};  // Eq. 6.1
     return out;
-  };
-
-  const auto doc = config::Document::from_config(filled(x), p_->name);
-  VehicleDesign design;
-  config::FlightInputs flight;
-  try {
-    design = config::read_vehicle_design(*doc, p_->propellants);
-    flight = config::read_flight_inputs(*doc, design, s.coupled_return ? config::ReturnInputs::read : config::ReturnInputs::skip);
-  } catch (const config::ConfigError& e) {
-    return infeasible(e.what());  // out of a physical range: exit above chamber pressure, nozzle wider than the stage ...
   }
-  // The thesis's constraint De <= Ds holds for the bottom stage here (a fixed design only warns).
-  if (auto wide = bottom_nozzle_wider_than_stage(design)) return infeasible(std::move(*wide));
-  const auto built = build_vehicle(design, p_->propellants, p_->constants);
-  if (!built.feasible()) return infeasible(built.reason());
-  const Vehicle& v = built.value();
-  // Vehicle constraints: lift-off thrust above weight (at sea level, with the flight's nozzle flow:
-  // a nozzle that separates there has its separated thrust); LH2 expansion ratios within the engine
-  // relations' range.
-  const Stage& first = v.stages.front();
-  const double lift_off_thrust_N = first.design.engines * thrust_at_ambient(first.engine, kSeaLevelPressure_Pa, 1.0, flight.settings.nozzle_flow).thrust_N;
-  if (lift_off_thrust_N <= v.gtow_kg * kStandardGravity_mps2) return infeasible("lift-off thrust below weight");
-  for (std::size_t k = 0; k < v.stages.size(); ++k)
-    if (v.stages[k].design.propellant == "LOX_LH2" && v.stages[k].engine.expansion_ratio > s.max_lh2_expansion_ratio)
-      return infeasible(fmt::format("stage {}: LH2 expansion ratio {:.0f} above {:.0f}", k + 1, v.stages[k].engine.expansion_ratio,
-                                    s.max_lh2_expansion_ratio));
-  const auto cost = price_vehicle(v, p_->cost, p_->cers, p_->propellants);
-  out.price_per_flight = p_->money.from_keur2015(cost.price_per_flight);
+  const Vehicle& v = *e.vehicle;
+  out.price_per_flight = e.price_per_flight;
   out.gtow_kg = v.gtow_kg;
   const double objective = s.objective == ObjectiveKind::price ? out.price_per_flight : v.gtow_kg;
-
-  flight.settings.stop_at_first_violation = true;
-  const auto ascent = simulate_ascent(v, flight.mission, flight.settings);
+  const auto& ascent = *e.ascent;
   out.reason = ascent.reason;
   const double h_target = flight.mission.target_altitude_m;
   if (!ascent.violations.empty() || ascent.outcome == FlightOutcome::crashed || ascent.outcome == FlightOutcome::integrator_failure) {
@@ -135,8 +103,8 @@ Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
                             : optim::Fitness{{objective}, std::max(assess_orbit(flight.mission, ascent.final_altitude_m, ascent.final_orbit).miss(), 1e-9)};
     return out;
   }
-  if (s.coupled_return && flight.plan.mode != ReuseMode::expendable) {
-    const auto descent = simulate_return(v, flight.mission, ascent, flight.plan, flight.settings);
+  if (e.descent) {
+    const auto& descent = *e.descent;
     out.landed = descent.landed;
     if (!descent.landed) {
       const double distance_km = std::isnan(descent.landing_distance_m) ? 0.0 : descent.landing_distance_m / 1e3;

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "srlv/config/read_flight.hpp"
-#include "srlv/config/read_vehicle.hpp"
+#include "srlv/problem/evaluate.hpp"
 
 namespace srlv::problem {
 
@@ -24,27 +23,23 @@ optim::Fitness return_fitness(const DescentResult& d) {
 
 struct ReuseProblem::Prepared {
   config::Config base;
-  std::string name;
   DesignSpace space;
-  VehicleDesign design;
+  DesignInputs design;  // the return's free parameters are placeholders, set by space.apply
   Vehicle vehicle;
-  config::FlightInputs flight;
   AscentResult ascent;
 };
 
 ReuseProblem::ReuseProblem(const config::Document& doc) {
-  const auto propellants = PropellantCatalog::builtin();
-  auto design = config::read_vehicle_design(doc, propellants);
-  // The return's own parameters are free here: read the mission with them at their lower bounds.
-  // The landing-burn start, when free, is solved inside every evaluation (the stage stops at the
+  // The return's own parameters are free here: read at mid-range, then set by each candidate. The
+  // landing-burn start, when free, is solved inside every evaluation (the stage stops at the
   // ground) rather than searched: the search then only has to bring the stage over its target.
+  auto inputs = read_problem_inputs(doc, InputsOf::problem);
   DesignSpace space(doc, Scope::return_trajectory, {"landing_burn_start_altitude_m"});
-  const auto probe_doc = config::Document::from_config(space.fill(doc.config(), space.bounds().lower), doc.file_name());
-  auto flight = config::read_flight_inputs(*probe_doc, design);
-  const auto built = build_vehicle(design, propellants, config::read_model_constants(doc));
-  if (!built.feasible()) throw std::invalid_argument("the reuse problem needs a feasible vehicle: " + built.reason());
-  auto ascent = simulate_ascent(built.value(), flight.mission, flight.settings);
-  p_ = std::make_unique<Prepared>(Prepared{doc.config(), doc.file_name(), std::move(space), design, built.value(), flight, ascent});
+  const EvaluationOptions ascent_only{.flights = Flights::ascent};
+  auto flown = problem::evaluate(inputs, ascent_only);
+  if (!flown.built()) throw std::invalid_argument("the reuse problem needs a feasible vehicle: " + flown.infeasible_reason);
+  p_ = std::make_unique<Prepared>(Prepared{doc.config(), std::move(space), std::move(inputs.design), std::move(*flown.vehicle),
+                                           std::move(*flown.ascent)});
 }
 
 ReuseProblem::~ReuseProblem() = default;
@@ -54,15 +49,14 @@ config::Config ReuseProblem::filled(std::span<const double> x) const { return p_
 
 ReuseEvaluation ReuseProblem::evaluate(std::span<const double> x) const {
   ReuseEvaluation out;
-  const auto doc = config::Document::from_config(filled(x), p_->name);
-  config::FlightInputs inputs;
-  try {
-    inputs = config::read_flight_inputs(*doc, p_->design);
-  } catch (const config::ConfigError&) {
+  DesignInputs candidate = p_->design;
+  p_->space.apply(x, candidate.vehicle, candidate.flight, candidate.diameter_of_stage_below);
+  const auto& flight = candidate.flight;
+  if (return_plan_fault(flight.plan)) {
     out.fitness = {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness}, 0};  // e.g. a re-entry burn ending above its start
     return out;
   }
-  out.descent = simulate_return(p_->vehicle, inputs.mission, p_->ascent, inputs.plan, inputs.settings);
+  out.descent = simulate_return(p_->vehicle, flight.mission, p_->ascent, flight.plan, flight.settings);
   out.fitness = return_fitness(out.descent);
   return out;
 }

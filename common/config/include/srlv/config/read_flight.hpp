@@ -5,6 +5,7 @@
 // solved for (the stage stops at the ground).
 
 #include "srlv/config/document.hpp"
+#include "srlv/config/read_vehicle.hpp"
 #include "srlv/trajectory/simulate.hpp"
 #include "srlv/vehicle/design.hpp"
 
@@ -21,7 +22,10 @@ struct FlightInputs {
 // problem that lacks what a later phase needs before its campaign starts.
 enum class ReturnInputs { read, skip, check };
 
-FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs = ReturnInputs::read);
+// With FreeParameters::mid_range (a problem to optimise), free parameters read as the middle of their
+// ranges, placeholders for each candidate's values (DesignSpace::apply).
+FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs = ReturnInputs::read,
+                                FreeParameters free = FreeParameters::refused);
 
 // Refuses (ConfigError, file:line) a problem whose flight lacks something it needs to its end, the
 // return included; free parameters are taken at mid-range. What the flight reads of the vehicle,

@@ -11,10 +11,16 @@ namespace srlv::config {
 
 VehicleModelConstants read_model_constants(const Document& doc);
 
-// The vehicle design of a config whose vehicle parameters are all fixed. Checks the physical ranges:
-// positive sizes and times, exit pressure below chamber pressure, exit diameter within the stage,
-// chamber pressure and mixture ratio within the propellant data, a propellant that suits the kind.
-VehicleDesign read_vehicle_design(const Document& doc, const PropellantCatalog& propellants);
+// refused: a design to build, every parameter fixed. mid_range: a problem to optimise, whose free
+// parameters read as the middle of their ranges (placeholders for each candidate's values).
+enum class FreeParameters { refused, mid_range };
+
+// The vehicle design of a config. With every parameter fixed, checks the physical ranges: positive
+// sizes and times, exit pressure below chamber pressure, chamber pressure and mixture ratio within
+// the propellant data, and the design rules (design_rules.hpp: nozzles that fit). With mid_range,
+// only what the config must say (kind, propellant, engines, every parameter a stage needs).
+VehicleDesign read_vehicle_design(const Document& doc, const PropellantCatalog& propellants,
+                                  FreeParameters free = FreeParameters::refused);
 
 // The reuse block alone (mode, reserved propellant, reuse hardware): fixed fields only, so it reads
 // from a problem with free parameters too.

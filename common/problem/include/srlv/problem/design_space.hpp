@@ -3,13 +3,15 @@
 // in the schema: stage by stage (chamber_pressure_bar, exit_pressure_bar, stage_diameter_m,
 // exit_diameter_m, burn_time_s, coast_time_s, mixture_ratio, the pitch points), then the reuse
 // block's (boostback_time_s, boostback_pitch_deg, yaw_deg, reentry_start_altitude_m,
-// reentry_end_altitude_m, landing_burn_start_altitude_m, landing_downrange_m). Decoding fills a copy
-// of the config with the vector's values as fixed parameters.
+// reentry_end_altitude_m, landing_burn_start_altitude_m, landing_downrange_m). `apply` sets the
+// vector's values into the designs read once from the config (in SI units, as the readers convert
+// them); `fill` writes them into a copy of the config as fixed parameters, for the results.
 
 #include <string>
 #include <vector>
 
 #include "srlv/config/document.hpp"
+#include "srlv/config/read_flight.hpp"
 #include "srlv/optimization/algorithm.hpp"
 
 namespace srlv::problem {
@@ -33,12 +35,27 @@ class DesignSpace {
   // The config with the vector's values fixed in place of the free parameters it covers.
   config::Config fill(const config::Config& base, std::span<const double> x) const;
 
+  // The vector's values set into a design and its flight inputs read from the same config (with
+  // FreeParameters::mid_range and ReturnInputs::check or skip), converted as the readers convert
+  // them (bar to Pa, deg to rad), so that the result equals reading `fill(base, x)`. An upper stage
+  // in `diameter_of_stage_below` takes the diameter of the stage below, as the reader gives it.
+  void apply(std::span<const double> x, VehicleDesign& design, config::FlightInputs& flight,
+             const std::vector<bool>& diameter_of_stage_below) const;
+
  private:
+  // What a free parameter sets (the Stage and Reuse fields of config.proto that are Parameters).
+  enum class Variable {
+    chamber_pressure, exit_pressure, stage_diameter, exit_diameter, burn_time, coast_time, mixture_ratio, pitch,
+    boostback_time, boostback_pitch, yaw, reentry_start_altitude, reentry_end_altitude, landing_burn_start_altitude,
+    landing_downrange, velocity_reduction_time,
+  };
   struct Entry {
     int stage;   // -1: the reuse block
     int field;   // field number in Stage or Reuse
     int index;   // repeated index, -1 for singular fields
+    Variable variable;
   };
+  static Variable variable_of(std::string_view field);
   std::vector<Entry> entries_;
   std::vector<std::string> names_;
   optim::Bounds bounds_;

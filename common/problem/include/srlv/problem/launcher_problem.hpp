@@ -28,6 +28,7 @@
 #include "srlv/cost/cost_model.hpp"
 #include "srlv/cost/money.hpp"
 #include "srlv/problem/design_space.hpp"
+#include "srlv/problem/evaluate.hpp"
 #include "srlv/trajectory/simulate.hpp"
 
 namespace srlv::problem {
@@ -38,9 +39,6 @@ enum class FormulationKind { piecewise, constrained };
 struct LauncherProblemSettings {
   ObjectiveKind objective = ObjectiveKind::price;
   FormulationKind formulation = FormulationKind::piecewise;
-  // Section 3.5: the engine-length relation fails for LH2 engines of expansion ratio above about 200
-  // (RL10B2 280, Vinci 240 against at most 115 for the others): the project's default limit, 150.
-  double max_lh2_expansion_ratio = 150;
   bool coupled_return = false;
 };
 
@@ -71,6 +69,9 @@ class LauncherProblem {
 };
 
 LauncherProblemSettings launcher_settings_of(const config::Document& doc);
+
+// The fitness of an evaluated candidate (the cases above), in the flight it was flown with.
+Evaluation launcher_fitness(const EvaluationOutput& evaluation, const config::FlightInputs& flight, const LauncherProblemSettings& settings);
 
 // Case 3 of the piecewise fitness (Eq. 6.3-6.6; with the ORBIT criterion a periapsis score s_p =
 // h_p / h_target in [-1, 1] joins s_a + s_e, so the search is pulled toward real orbits).

@@ -17,6 +17,7 @@
 #include "srlv/environment/earth.hpp"
 #include "srlv/propulsion/nozzle_separation.hpp"
 #include "srlv/trajectory/orbit.hpp"
+#include "srlv/vehicle/design_rules.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 
 namespace srlv {
@@ -248,6 +249,11 @@ struct OrbitCheck {
   std::string reason;
 };
 OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit);
+
+// The rules a return plan's values must keep (a fixed plan is refused when read; a candidate that
+// breaks one is not flown): an RTLS boostback and a DRL velocity reduction that do not run backwards,
+// and a re-entry burn that ends below where it starts.
+std::optional<DesignFault> return_plan_fault(const ReturnPlan& plan);
 
 AscentResult simulate_ascent(const Vehicle& vehicle, const Mission& mission, const FlightSettings& settings);
 
