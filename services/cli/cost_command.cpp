@@ -9,18 +9,18 @@ namespace srlv::cli {
 namespace {
 
 int run_cost(const ConfigCommandOptions& options) {
-  const auto result = price_config(options.config_path);
+  const auto result = report::price_config(options.config_path);
   if (!result.priced) {
     std::cerr << "infeasible design: " << result.infeasible_reason << '\n';
     return kExitFailure;
   }
   for (const auto& w : result.priced->warnings) std::cerr << options.config_path << ": warning: " << w << '\n';
   if (options.json) {
-    auto out = vehicle_json(*result.priced);
-    out["cost"] = cost_json(*result.priced);
+    auto out = report::vehicle_json(*result.priced);
+    out["cost"] = report::cost_json(*result.priced);
     std::cout << out.dump(2) << '\n';
   } else {
-    std::cout << cost_text(*result.priced);
+    std::cout << report::cost_text(*result.priced);
   }
   return kExitOk;
 }

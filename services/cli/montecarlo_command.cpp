@@ -26,7 +26,7 @@
 
 #include "commands.hpp"
 #include "load.hpp"
-#include "montecarlo.hpp"
+#include "srlv/uncertainty/montecarlo.hpp"
 #include "srlv/config/read_cost.hpp"
 #include "campaign.hpp"
 #include "campaign_evaluators.hpp"
@@ -34,9 +34,22 @@
 #include "srlv/core/error.hpp"
 #include "version.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
+#include "plot.hpp"
 
 namespace srlv::cli {
 namespace {
+
+// The sampled parameters as montecarlo.json lists them.
+nlohmann::json parameters_json(const uncertainty::MonteCarloPlan& plan) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : plan.parameters()) {
+    const char* distribution = p.distribution == uncertainty::Distribution::normal       ? "NORMAL"
+                               : p.distribution == uncertainty::Distribution::triangular ? "TRIANGULAR"
+                                                                                         : "UNIFORM";
+    out.push_back({{"path", p.path}, {"nominal", p.nominal}, {"low", p.low()}, {"high", p.high()}, {"distribution", distribution}});
+  }
+  return out;
+}
 
 namespace fs = std::filesystem;
 
@@ -89,7 +102,7 @@ void write_histogram(const fs::path& dir, const std::string& name, const uncerta
 
 // The samples over `o.evaluators` srlv-evaluator processes (DDS, loopback unless configured), in
 // batches, each result put in its sample's place.
-void evaluate_on_pool(const MonteCarloPlan& plan, const config::Document& doc, const MonteCarloOptions& o, std::vector<SampleOutcome>& results) {
+void evaluate_on_pool(const uncertainty::MonteCarloPlan& plan, const config::Document& doc, const MonteCarloOptions& o, std::vector<uncertainty::SampleOutcome>& results) {
   config::Config published = doc.config();
   published.mutable_sensitivity()->set_sample_vector(true);
   std::string text;
@@ -108,20 +121,20 @@ void evaluate_on_pool(const MonteCarloPlan& plan, const config::Document& doc, c
     std::vector<optim::Vector> batch;
     for (std::size_t i = first; i < first + count; ++i) batch.push_back(plan.draw(o.seed, i));
     pool.evaluate(batch);
-    for (std::size_t k = 0; k < count; ++k) results[first + k] = from_evaluation(pool.last()[k]);
+    for (std::size_t k = 0; k < count; ++k) results[first + k] = uncertainty::from_evaluation(pool.last()[k]);
   }
   workers.stop();
 }
 
 int run_montecarlo(const MonteCarloOptions& o) {
-  const auto doc = load_config(o.config_path);
+  const auto doc = report::load_config(o.config_path);
   if (o.samples < 1) throw CLI::ValidationError("--samples", "must be at least 1");
-  const MonteCarloPlan plan(*doc);
+  const uncertainty::MonteCarloPlan plan(*doc);
   const auto cost_parameters = config::read_cost_parameters(*doc);
   const std::string unit = fmt::format("k {} (FY{})", cost_parameters.currency, cost_parameters.year);
 
   const auto n = static_cast<std::size_t>(o.samples);
-  std::vector<SampleOutcome> results(n);
+  std::vector<uncertainty::SampleOutcome> results(n);
   if (o.evaluators == 0) {
     optim::ThreadPool pool(o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
     pool.parallel_for(n, [&](std::size_t i) { results[i] = plan.evaluate(plan.draw(o.seed, i)); });
@@ -132,7 +145,7 @@ int run_montecarlo(const MonteCarloOptions& o) {
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
-  write_version_file(dir);
+  report::write_version_file(dir);
   const nlohmann::json json = {{"config", o.config_path},
                                {"samples", report.samples},
                                {"seed", o.seed},
@@ -141,7 +154,7 @@ int run_montecarlo(const MonteCarloOptions& o) {
                                {"unit", unit},
                                {"cer_errors", plan.cer_errors()},
                                {"cost_only", !plan.vehicle_sampled()},
-                               {"parameters", plan.parameters_json()},
+                               {"parameters", parameters_json(plan)},
                                {"price_per_flight", summary_json(report.price, plan.nominal().price_per_flight)},
                                {"gtow_kg", summary_json(report.gtow, plan.nominal().gtow_kg)},
                                {"mean_parameter_values", {{"price_per_flight", report.mean_parameters.price_per_flight}, {"gtow_kg", report.mean_parameters.gtow_kg}}},
@@ -149,7 +162,7 @@ int run_montecarlo(const MonteCarloOptions& o) {
                                {"orbit_share", report.orbit_share},
                                {"landed_share", report.landed_share}};
   std::ofstream(dir / "montecarlo.json") << json.dump(2) << '\n';
-  plan.write_samples_csv((dir / "samples.csv").string(), results, o.seed);
+  std::ofstream(dir / "samples.csv") << plan.samples_csv(results, o.seed);
   {
     std::ofstream c(dir / "convergence.csv");
     c << fmt::format("samples,running_mean_price_per_flight_k{}{},running_mean_gtow_kg\n", cost_parameters.currency, cost_parameters.year);
@@ -157,10 +170,10 @@ int run_montecarlo(const MonteCarloOptions& o) {
   }
   write_histogram(dir, "price_per_flight", report.price_histogram);
   write_histogram(dir, "gtow", report.gtow_histogram);
-  run_gnuplot(dir.string(), "price_per_flight_histogram",
+  report::run_gnuplot(dir.string(), "price_per_flight_histogram",
               histogram_script("price_per_flight", "price per flight [" + unit + "]", report.price, report.price_histogram, report.prices.size()));
-  run_gnuplot(dir.string(), "gtow_histogram", histogram_script("gtow", "GTOW [kg]", report.gtow, report.gtow_histogram, report.gtows.size()));
-  run_gnuplot(dir.string(), "convergence", convergence_script(unit));
+  report::run_gnuplot(dir.string(), "gtow_histogram", histogram_script("gtow", "GTOW [kg]", report.gtow, report.gtow_histogram, report.gtows.size()));
+  report::run_gnuplot(dir.string(), "convergence", convergence_script(unit));
 
   if (o.json) {
     std::cout << json.dump(2) << '\n';

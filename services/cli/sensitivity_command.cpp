@@ -17,7 +17,8 @@
 #include "srlv/config/read_cost.hpp"
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/cost/money.hpp"
-#include "uncertainty.hpp"
+#include "plot.hpp"
+#include "srlv/uncertainty/design_uncertainty.hpp"
 #include "version.hpp"
 
 namespace srlv::cli {
@@ -36,7 +37,7 @@ struct Row {
   double change = 0;  // signed, as given
   bool relative = false;
   double nominal_value = 0, value = 0;
-  DesignOutcome outcome;
+  uncertainty::DesignOutcome outcome;
 };
 
 // The CERs at their bounds: those `selected` at exp(-SE) and exp(+SE), the others at their estimate.
@@ -98,10 +99,10 @@ std::string tornado_script(const std::string& unit, std::size_t bars) {
 }
 
 int run_sensitivity(const SensitivityOptions& o) {
-  const auto doc = load_config(o.config_path);
-  const auto parameters = uncertain_parameters(*doc);
+  const auto doc = report::load_config(o.config_path);
+  const auto parameters = uncertainty::uncertain_parameters(*doc);
   const auto cers = CerTable::builtin();
-  const auto nominal = evaluate_design(*doc, cers, true);
+  const auto nominal = uncertainty::evaluate_design(*doc, cers, true);
   if (!nominal.built) {
     std::cerr << "infeasible design: " << nominal.reason << '\n';
     return kExitFailure;
@@ -118,12 +119,12 @@ int run_sensitivity(const SensitivityOptions& o) {
     const auto& p = parameters[c.parameter];
     auto v = values;
     v[c.parameter] = c.value;
-    const auto changed = config::Document::from_config(with_values(doc->config(), parameters, v, doc->file_name()), doc->file_name());
+    const auto changed = config::Document::from_config(uncertainty::with_values(doc->config(), parameters, v, doc->file_name()), doc->file_name());
     // A cost parameter leaves the vehicle and its flight as they are: only the price is computed again.
     const bool cost_only = p.parameter.path.starts_with("cost.");
     Row r{p.parameter.path, c.change, p.parameter.relative, p.parameter.nominal, c.value, {}};
     try {
-      r.outcome = evaluate_design(*changed, cers, !cost_only);
+      r.outcome = uncertainty::evaluate_design(*changed, cers, !cost_only);
     } catch (const config::ConfigError& e) {
       throw config::ConfigError(doc->file_name(), p.line, p.parameter.path, fmt::format("at {:.6g}: {}", c.value, e.what()));
     }
@@ -170,7 +171,7 @@ int run_sensitivity(const SensitivityOptions& o) {
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
-  write_version_file(dir);
+  report::write_version_file(dir);
   std::ofstream(dir / "sensitivity.json") << json.dump(2) << '\n';
   {
     std::ofstream csv(dir / "sensitivity.csv");
@@ -203,7 +204,7 @@ int run_sensitivity(const SensitivityOptions& o) {
     t << "parameter,plus_price_change_pct,minus_price_change_pct\n";
     for (const auto& b : bars) t << fmt::format("{},{:.4f},{:.4f}\n", b.label, std::isfinite(b.plus) ? b.plus : 0.0, std::isfinite(b.minus) ? b.minus : 0.0);
     t.close();
-    run_gnuplot(dir.string(), "tornado", tornado_script(unit, bars.size()));
+    report::run_gnuplot(dir.string(), "tornado", tornado_script(unit, bars.size()));
   }
 
   if (o.json) {

@@ -14,20 +14,20 @@ namespace {
 
 int run_simulate(const ConfigCommandOptions& options) {
   std::string reason;
-  const auto flight = fly_config(options.config_path, options.out_dir, &reason);
+  const auto flight = report::fly_config(options.config_path, options.out_dir, &reason);
   if (!flight) {
     std::cerr << "infeasible design: " << reason << '\n';
     return kExitFailure;
   }
   if (!options.out_dir.empty()) {
     const std::filesystem::path dir(options.out_dir);
-    std::ofstream(dir / "flight.json") << flight_json(*flight).dump(2) << '\n';
-    write_version_file(dir);
+    std::ofstream(dir / "flight.json") << report::flight_json(*flight).dump(2) << '\n';
+    report::write_version_file(dir);
     if (std::filesystem::absolute(options.config_path) != std::filesystem::absolute(dir / "config.pbtxt"))
       std::filesystem::copy_file(options.config_path, dir / "config.pbtxt", std::filesystem::copy_options::overwrite_existing);
   }
-  if (options.json) std::cout << flight_json(*flight).dump(2) << '\n';
-  else std::cout << flight_text(*flight);
+  if (options.json) std::cout << report::flight_json(*flight).dump(2) << '\n';
+  else std::cout << report::flight_text(*flight);
   return kExitOk;
 }
 

@@ -28,7 +28,7 @@
 #include "srlv/core/error.hpp"
 #include "srlv/problem/evaluate.hpp"
 #include "srlv/study/sweep.hpp"
-#include "study.hpp"
+#include "study_runner.hpp"
 #include "version.hpp"
 
 namespace srlv::cli {
@@ -43,7 +43,7 @@ struct SweepOptions {
   bool reoptimize = false, resume = false;
   std::string parameter = "cost.first_stage_reuses";
   std::vector<double> values;  // empty: the in-process sweep's values of the parameter
-  StudyOptions study;
+  coordinator::StudyOptions study;
   std::string security_dir;    // DDS Security of the study's Buses and evaluator processes (empty: none)
 };
 
@@ -140,7 +140,7 @@ std::string gnuplot_script(const study::SweepReport& r) {
 // sweep.json, the CSVs, the grid's heat-map cells, the gnuplot script and its plots, in `dir`.
 nlohmann::json write_outputs(const study::SweepReport& report, const fs::path& dir) {
   fs::create_directories(dir);
-  write_version_file(dir);
+  report::write_version_file(dir);
   const auto json = sweep_json(report);
   std::ofstream(dir / "sweep.json") << json.dump(2) << '\n';
   write_csvs(report, dir);
@@ -163,7 +163,7 @@ void print_break_even(const study::SweepReport& report) {
 }
 
 int run_sweep(const SweepOptions& o) {
-  const auto doc = load_config(o.config_path);
+  const auto doc = report::load_config(o.config_path);
   const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::fixed_design, problem::FlightInputsOf::none);
   const auto& design = inputs.design.vehicle;
   const auto& parameters = inputs.models.cost;
@@ -214,7 +214,7 @@ std::string reoptimize_study(const SweepOptions& o, const study::SweptParameter&
 int run_reoptimized_sweep(const SweepOptions& o) {
   const auto* swept = study::find_swept_parameter(o.parameter);  // --parameter is checked to be one
   if (!swept) throw InputError("--parameter " + o.parameter + " is not a swept cost parameter");
-  const auto doc = load_config(o.config_path);
+  const auto doc = report::load_config(o.config_path);
   if (doc->config().reuse().mode() == config::EXPENDABLE)
     doc->fail({{"reuse"}, {"mode"}}, "is EXPENDABLE: a sweep compares a reusable design (RTLS or DRL) with its expendable twin");
   const auto parameters = config::read_cost_parameters(*doc);
@@ -222,18 +222,18 @@ int run_reoptimized_sweep(const SweepOptions& o) {
   const auto values = o.values.empty() ? swept->values : o.values;
 
   const fs::path dir(o.out_dir);
-  StudySource source{.text = reoptimize_study(o, *swept, values),
+  coordinator::StudySource source{.text = reoptimize_study(o, *swept, values),
                      .file = (dir / "study.pbtxt").string(),
                      .base_dir = {},
                      .resume_command = fmt::format("srlv sweep --config {} --out {} --reoptimize --parameter {}", o.config_path, o.out_dir, o.parameter)};
-  StudyOptions s = o.study;
+  coordinator::StudyOptions s = o.study;
   (o.resume ? s.resume_dir : s.out_dir) = o.out_dir;
   s.print_tables = false;
   if (!o.resume) {
     fs::create_directories(dir);
     std::ofstream(dir / "study.pbtxt") << source.text;  // so that an error names a file there is
   }
-  const int status = run_study(s, source);
+  const int status = coordinator::run_study(s, source, interrupt_on_signals());
   if (interrupt_on_signals() || s.dry_run) return status;
 
   // The sweep from the points' optima: a point's price only where its optimum reaches the orbit

@@ -13,7 +13,7 @@
 namespace srlv::cli {
 namespace {
 
-std::string cell(const std::optional<double>& v, int decimals) { return v ? fixed(*v, decimals) : "-"; }
+std::string cell(const std::optional<double>& v, int decimals) { return v ? report::fixed(*v, decimals) : "-"; }
 
 std::string percent_error(const std::optional<double>& reference, double value) {
   if (!reference || *reference == 0) return "-";
@@ -31,10 +31,10 @@ void print_table(const validation::ValidationTable& table) {
   if (!table.note.empty()) std::cout << '\n' << table.note << '\n';
   for (const auto& figure : table.figures) {
     const int decimals = figure.unit == "kg" ? 0 : figure.unit == "m" ? 3 : 1;
-    TextTable t({fmt::format("{} [{}]", figure.quantity, figure.unit), "actual", "thesis", "ours", "ours-thesis %",
+    report::TextTable t({fmt::format("{} [{}]", figure.quantity, figure.unit), "actual", "thesis", "ours", "ours-thesis %",
                  "ours-actual %"});
     for (const auto& r : figure.rows)
-      t.add_row({r.case_name, cell(r.actual, decimals), fixed(r.thesis, decimals), fixed(r.ours, decimals),
+      t.add_row({r.case_name, cell(r.actual, decimals), report::fixed(r.thesis, decimals), report::fixed(r.ours, decimals),
                  percent_error(r.thesis, r.ours), percent_error(r.actual, r.ours)});
     std::cout << '\n' << t.render();
     if (!figure.statistics_key.empty()) {

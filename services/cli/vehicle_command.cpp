@@ -13,14 +13,14 @@ namespace srlv::cli {
 namespace {
 
 int run_vehicle(const ConfigCommandOptions& options) {
-  const auto result = price_config(options.config_path);
+  const auto result = report::price_config(options.config_path);
   if (!result.priced) {
     std::cerr << "infeasible design: " << result.infeasible_reason << '\n';
     return kExitFailure;
   }
   for (const auto& w : result.priced->warnings) std::cerr << options.config_path << ": warning: " << w << '\n';
-  if (options.json) std::cout << vehicle_json(*result.priced).dump(2) << '\n';
-  else std::cout << vehicle_text(*result.priced);
+  if (options.json) std::cout << report::vehicle_json(*result.priced).dump(2) << '\n';
+  else std::cout << report::vehicle_text(*result.priced);
   return kExitOk;
 }
 

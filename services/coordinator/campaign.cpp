@@ -313,7 +313,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   };
   const auto stopped = [&] { return stop && stop->load(); };
   fs::create_directories(out);
-  write_text(out / "version.txt", cli::version_text() + "\n");  // the build that (last) wrote this folder
+  write_text(out / "version.txt", report::version_text() + "\n");  // the build that (last) wrote this folder
 
   // The evaluators: threads of this process, or evaluator processes on DDS (one partition per
   // campaign): started here and stopped with the campaign, or started by others.
@@ -504,7 +504,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
       return {};
     }
   };
-  const auto priced = unless_unbuildable([&] { return cli::price_config(optimum_path); });
+  const auto priced = unless_unbuildable([&] { return report::price_config(optimum_path); });
   nlohmann::json result = {{"fitness", best.f.objectives},
                            {"violation", best.f.violation},
                            {"fitness_case", static_cast<int>(best_eval.fitness_case)},
@@ -526,19 +526,19 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   if (priced.priced) {
     result["currency"] = priced.priced->money.currency();
     result["year"] = priced.priced->money.year();
-    write_text(out / "vehicle.txt", cli::vehicle_text(*priced.priced));
-    write_text(out / "cost.txt", cli::cost_text(*priced.priced));
-    auto json = cli::vehicle_json(*priced.priced);
-    json["cost"] = cli::cost_json(*priced.priced);
+    write_text(out / "vehicle.txt", report::vehicle_text(*priced.priced));
+    write_text(out / "cost.txt", report::cost_text(*priced.priced));
+    auto json = report::vehicle_json(*priced.priced);
+    json["cost"] = report::cost_json(*priced.priced);
     write_text(out / "cost.json", json.dump(2));
   }
   std::string reason;
-  const auto flight = unbuildable.empty() ? unless_unbuildable([&] { return cli::fly_config(optimum_path, (out / "flight").string(), &reason); })
+  const auto flight = unbuildable.empty() ? unless_unbuildable([&] { return report::fly_config(optimum_path, (out / "flight").string(), &reason); })
                                           : std::nullopt;
   if (!unbuildable.empty()) result["reason"] = best_eval.reason.empty() ? unbuildable : best_eval.reason + "; " + unbuildable;
   if (flight) {
-    write_text(out / "flight.txt", cli::flight_text(*flight));
-    write_text(out / "flight.json", cli::flight_json(*flight).dump(2));
+    write_text(out / "flight.txt", report::flight_text(*flight));
+    write_text(out / "flight.json", report::flight_json(*flight).dump(2));
     if (flight->descent) result["landed"] = flight->descent->landed;
   }
   if (!reuse_note.empty()) result["reuse_note"] = reuse_note;

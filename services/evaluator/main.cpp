@@ -27,7 +27,7 @@
 
 #include "bus.hpp"
 #include "service_arguments.hpp"
-#include "montecarlo.hpp"
+#include "srlv/uncertainty/montecarlo.hpp"
 #include "srlv/config/document.hpp"
 #include "srlv/problem/launcher_problem.hpp"
 
@@ -50,7 +50,7 @@ struct Options {
 struct Work {
   std::unique_ptr<srlv::config::Document> doc;
   std::unique_ptr<srlv::problem::LauncherProblem> launcher;
-  std::unique_ptr<srlv::cli::MonteCarloPlan> samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
+  std::unique_ptr<srlv::uncertainty::MonteCarloPlan> samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
   bool null_evaluation = false;
   std::uint64_t hash = 0;
 
@@ -73,7 +73,7 @@ struct Work {
       o.fitness_case = static_cast<int>(problem::FitnessCase::orbit_reached);
       o.price_per_flight = f;
     } else {
-      const auto e = samples ? cli::to_evaluation(samples->evaluate(c.x)) : launcher->evaluate(c.x);
+      const auto e = samples ? uncertainty::to_evaluation(samples->evaluate(c.x)) : launcher->evaluate(c.x);
       o.objectives = e.fitness.objectives;
       o.violation = e.fitness.violation;
       o.fitness_case = static_cast<int>(e.fitness_case);
@@ -222,8 +222,8 @@ std::shared_ptr<const Work> work_for(Served& c, const std::string& id, const srl
   if (null_evaluation) return work;
   try {
     work->doc = config::Document::parse(p->second.config_text, "campaign " + c.campaign);
-    if (cli::is_sample_problem(work->doc->config()))
-      work->samples = std::make_unique<cli::MonteCarloPlan>(*work->doc);
+    if (uncertainty::is_sample_problem(work->doc->config()))
+      work->samples = std::make_unique<uncertainty::MonteCarloPlan>(*work->doc);
     else
       work->launcher = std::make_unique<problem::LauncherProblem>(*work->doc, problem::launcher_settings_of(*work->doc));
   } catch (const std::exception& e) {

@@ -1,5 +1,22 @@
-# `srlv report`: one self-contained HTML page per results folder (report.hpp): the HTML and plot
-# writers (gnuplot's svg terminal, run as a process) and one page function per kind of folder.
-add_library(srlv_report_html STATIC html.cpp plot.cpp report.cpp flight_section.cpp campaign_report.cpp study_report.cpp uncertainty_report.cpp)
-target_include_directories(srlv_report_html PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(srlv_report_html PUBLIC srlv_reports nlohmann_json::nlohmann_json PRIVATE fmt::fmt srlv_warnings)
+# The reports of a design and of a results folder.
+
+# Text and JSON (text/): a fixed design's vehicle, cost and flight reports as the commands print them
+# and a campaign writes them into its results folder; the config and version.txt files.
+add_library(srlv_report_text STATIC text/load.cpp text/evaluation.cpp text/vehicle_report.cpp text/cost_report.cpp
+            text/flight_report.cpp text/text_table.cpp text/version.cpp)
+target_include_directories(srlv_report_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/text)
+target_link_libraries(srlv_report_text PUBLIC srlv_problem nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
+# `srlv --version` and every results folder's version.txt: the project version and the git commit of the configured tree.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SRLV_GIT_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SRLV_GIT_COMMIT)
+  set(SRLV_GIT_COMMIT unknown)
+endif()
+set_source_files_properties(text/version.cpp PROPERTIES COMPILE_DEFINITIONS "SRLV_VERSION=\"${PROJECT_VERSION}\";SRLV_GIT_COMMIT=\"${SRLV_GIT_COMMIT}\"")
+
+# `srlv report` (html/): one self-contained HTML page per results folder (report.hpp): the HTML and
+# plot writers (gnuplot's svg terminal, run as a process) and one page function per kind of folder.
+add_library(srlv_report_html STATIC html/html.cpp html/plot.cpp html/report.cpp html/flight_section.cpp html/campaign_report.cpp
+            html/study_report.cpp html/uncertainty_report.cpp)
+target_include_directories(srlv_report_html PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/html)
+target_link_libraries(srlv_report_html PUBLIC srlv_report_text nlohmann_json::nlohmann_json PRIVATE fmt::fmt srlv_warnings)

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "montecarlo.hpp"
+#include "srlv/uncertainty/montecarlo.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
 
 namespace {
@@ -33,11 +33,11 @@ void BM_MonteCarlo10000CostOnlySamples(benchmark::State& state) {
   std::stringstream text;
   text << in.rdbuf() << kCostFactors;
   const auto doc = srlv::config::Document::parse(text.str(), "reference_500kg_rp1_design.pbtxt");
-  const srlv::cli::MonteCarloPlan plan(*doc);
+  const srlv::uncertainty::MonteCarloPlan plan(*doc);
   srlv::optim::ThreadPool pool(2);
   constexpr std::size_t kSamples = 10000;
   for (auto _ : state) {
-    std::vector<srlv::cli::SampleOutcome> results(kSamples);
+    std::vector<srlv::uncertainty::SampleOutcome> results(kSamples);
     pool.parallel_for(kSamples, [&](std::size_t i) { results[i] = plan.evaluate(plan.draw(1, i)); });
     const auto report = plan.summarize(results, 1);
     benchmark::DoNotOptimize(report.price.mean);

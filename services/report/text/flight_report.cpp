@@ -14,7 +14,7 @@
 #include "srlv/problem/evaluate.hpp"
 #include "text_table.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 namespace {
 
 void write_histories(const std::vector<PhaseHistory>& phases, const std::filesystem::path& dir);
@@ -166,4 +166,4 @@ std::optional<FlightResult> fly_config(const std::string& config_path, const std
   return flight;
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

@@ -1,4 +1,4 @@
-#include "uncertainty.hpp"
+#include "srlv/uncertainty/design_uncertainty.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "srlv/study/study.hpp"
 #include "srlv/validation/vehicle_cases.hpp"
 
-namespace srlv::cli {
+namespace srlv::uncertainty {
 namespace {
 
 using uncertainty::Distribution;
@@ -216,19 +216,4 @@ DesignOutcome evaluate_design(const config::Document& doc, const CerTable& cers,
   return out;
 }
 
-}  // namespace srlv::cli
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-
-namespace srlv::cli {
-
-void run_gnuplot(const std::string& dir, const std::string& name, const std::string& script) {
-  std::ofstream(std::filesystem::path(dir) / (name + ".gp")) << script;
-  const std::string command = fmt::format("cd '{}' && gnuplot {}.gp", dir, name);
-  if (std::system(command.c_str()) != 0) std::cerr << "warning: gnuplot failed: no plots (the data files and " << name << ".gp are there)\n";
-}
-
-}  // namespace srlv::cli
+}  // namespace srlv::uncertainty

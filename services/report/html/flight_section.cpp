@@ -80,7 +80,7 @@ FlightFacts flight_facts(const fs::path& config_path) {
     return f;
   }
   try {
-    const auto doc = cli::load_config(config_path.string());
+    const auto doc = load_config(config_path.string());
     const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::problem).design.flight;
     f.ascent = inputs.mission.ascent;
     f.descent = inputs.plan.descent;

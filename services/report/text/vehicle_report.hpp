@@ -6,7 +6,7 @@
 
 #include "evaluation.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 
 // `stages[]` and `vehicle` of DESIGN.md, with each stage's flight-unit cost (`tfu_cost`).
 nlohmann::json vehicle_json(const PricedDesign& priced);
@@ -17,4 +17,4 @@ std::string vehicle_text(const PricedDesign& priced);
 nlohmann::json cost_json(const PricedDesign& priced);
 std::string cost_text(const PricedDesign& priced);
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

@@ -7,7 +7,7 @@
 
 #include "srlv/trajectory/simulate.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 
 nlohmann::json violations_json(const std::vector<Violation>& violations);
 nlohmann::json flight_json(const FlightResult& flight);
@@ -17,4 +17,4 @@ std::string flight_text(const FlightResult& flight);
 // Bad input throws ConfigError; a design the models cannot build returns nothing (and the reason).
 std::optional<FlightResult> fly_config(const std::string& config_path, const std::string& out_dir, std::string* infeasible_reason);
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

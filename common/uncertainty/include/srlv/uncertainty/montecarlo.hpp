@@ -1,19 +1,18 @@
 #pragma once
-// The Monte Carlo of `srlv montecarlo` (issue 12) as a plan: its parameters and nominal design read
+// The Monte Carlo of `srlv montecarlo` as a plan: its parameters and nominal design read
 // once, then any sample drawn and evaluated on its own (thread-safe, const), and the results
 // summarised. A sample is a vector: the parameters' values, then (with CER errors) one standard
 // normal per CER of the table, so that whoever evaluates it gets the same outcome.
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "srlv/problem/launcher_problem.hpp"
-#include "uncertainty.hpp"
+#include "srlv/uncertainty/design_uncertainty.hpp"
 
-namespace srlv::cli {
+namespace srlv::uncertainty {
 
 struct SampleOutcome {
   bool built = false;
@@ -26,9 +25,9 @@ struct SampleOutcome {
 struct MonteCarloReport {
   std::size_t samples = 0;
   std::vector<double> prices, gtows;  // of the samples built, in sample order
-  uncertainty::Summary price, gtow;
+  Summary price, gtow;
   std::vector<double> running_price, running_gtow;
-  uncertainty::Histogram price_histogram, gtow_histogram;
+  Histogram price_histogram, gtow_histogram;
   SampleOutcome mean_parameters;  // the design at the mean of the sampled values (CERs at their estimate)
   double built_share = 0, orbit_share = 0;
   double landed_share = std::numeric_limits<double>::quiet_NaN();  // NaN (null) for an expendable design
@@ -56,15 +55,17 @@ class MonteCarloPlan {
   const DesignOutcome& nominal() const { return nominal_; }
   bool cer_errors() const { return cer_errors_; }
   bool vehicle_sampled() const { return vehicle_sampled_; }
-  nlohmann::json parameters_json() const;
-  void write_samples_csv(const std::string& path, const std::vector<SampleOutcome>& results, std::uint64_t seed) const;
+  const std::vector<UncertainParameter>& parameters() const { return plain_; }
+  // samples.csv: every sample's drawn values and outcome, money in `money_label()` (e.g. kUSD2018).
+  std::string samples_csv(const std::vector<SampleOutcome>& results, std::uint64_t seed) const;
+  const std::string& money_label() const { return money_label_; }
 
  private:
   SampleOutcome evaluate_values(const std::vector<double>& values, const CerTable& cers) const;
   std::string file_, money_label_;  // money_label_: e.g. kUSD2018
   config::Config base_;
   std::vector<ParameterSource> parameters_;
-  std::vector<uncertainty::UncertainParameter> plain_;
+  std::vector<UncertainParameter> plain_;
   bool cer_errors_ = false;
   bool vehicle_sampled_ = false;
   CerTable cers_;
@@ -72,4 +73,4 @@ class MonteCarloPlan {
   DesignOutcome nominal_;
 };
 
-}  // namespace srlv::cli
+}  // namespace srlv::uncertainty

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-namespace srlv::cli {
+namespace srlv::report {
 
 std::string version_text();  // "srlv 0.1.0 (git 0123456789ab)"
 
@@ -14,4 +14,4 @@ std::string version_text();  // "srlv 0.1.0 (git 0123456789ab)"
 // Throws std::runtime_error when it cannot be written.
 void write_version_file(const std::filesystem::path& dir);
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

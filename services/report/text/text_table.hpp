@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace srlv::cli {
+namespace srlv::report {
 
 class TextTable {
  public:
@@ -19,4 +19,4 @@ class TextTable {
 
 std::string fixed(double value, int decimals);
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

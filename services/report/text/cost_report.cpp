@@ -3,7 +3,7 @@
 #include "text_table.hpp"
 #include "vehicle_report.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 namespace {
 
 nlohmann::json range_json(const MoneyConverter& m, const CostRange& r) {
@@ -146,4 +146,4 @@ std::string cost_text(const PricedDesign& p) {
   return out;
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

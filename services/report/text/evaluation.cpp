@@ -3,7 +3,7 @@
 #include "load.hpp"
 #include "srlv/problem/evaluate.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 
 PricedOrInfeasible price_config(const std::string& config_path) {
   const auto doc = load_config(config_path);
@@ -25,4 +25,4 @@ PricedOrInfeasible price_config(const std::string& config_path) {
   return {std::move(out), {}};
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

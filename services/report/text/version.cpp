@@ -3,7 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace srlv::cli {
+namespace srlv::report {
 
 std::string version_text() { return std::string("srlv ") + SRLV_VERSION + " (git " + SRLV_GIT_COMMIT + ")"; }
 
@@ -15,4 +15,4 @@ void write_version_file(const std::filesystem::path& dir) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

@@ -1,5 +1,5 @@
 #pragma once
-// What `srlv sensitivity` and `srlv montecarlo` share (issue 12): the uncertain parameters of a design
+// What `srlv sensitivity` and `srlv montecarlo` share: the uncertain parameters of a design
 // (the config's `sensitivity` block, or the default set with the physical changes taken from the
 // model's own validation errors) and the evaluation of a design with some of its config fields set
 // (vehicle, cost and, when asked, the flight to orbit and back).
@@ -15,7 +15,7 @@
 #include "srlv/uncertainty/uncertainty.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 
-namespace srlv::cli {
+namespace srlv::uncertainty {
 
 // The validation errors the default physical changes come from (srlv validate vehicle), as fractions.
 struct ValidationErrors {
@@ -28,7 +28,7 @@ ValidationErrors validation_errors(bool liquid, bool solid);
 
 // A parameter with where it comes from (for errors: the line of its block, 0 for the default set).
 struct ParameterSource {
-  uncertainty::UncertainParameter parameter;
+  UncertainParameter parameter;
   int line = 0;
 };
 
@@ -61,12 +61,4 @@ config::Config with_values(const config::Config& base, const std::vector<Paramet
 // Does the vehicle depend on any of the parameters (anything outside the cost block)?
 bool vehicle_depends_on(const std::vector<ParameterSource>& parameters);
 
-}  // namespace srlv::cli
-
-namespace srlv::cli {
-
-// Writes `script` as DIR/NAME.gp and runs gnuplot on it in DIR; a failure is a warning (the data
-// files are there), not an error.
-void run_gnuplot(const std::string& dir, const std::string& name, const std::string& script);
-
-}  // namespace srlv::cli
+}  // namespace srlv::uncertainty

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace srlv::cli {
+namespace srlv::report {
 
 std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }
 
@@ -31,4 +31,4 @@ std::string TextTable::render() const {
   return out;
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

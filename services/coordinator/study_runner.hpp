@@ -3,11 +3,12 @@
 // its checkpoint, then its tables (study.csv, study.json, study.md). `srlv study` runs a study file
 // through it; `srlv sweep --reoptimize` runs the study it generates from its points.
 
+#include <atomic>
 #include <filesystem>
 #include <optional>
 #include <string>
 
-namespace srlv::cli {
+namespace srlv::coordinator {
 
 struct StudyOptions {
   std::string out_dir, resume_dir;  // one of them: a new study's folder, or the one to continue
@@ -32,7 +33,11 @@ struct StudySource {
 // The study file at `path` (its base relative to its folder).
 StudySource read_study_file(const std::string& path);
 
-// Runs the study; returns the exit status (1 when a variant failed). Bad input throws ConfigError.
-int run_study(const StudyOptions& options, const StudySource& study);
+inline constexpr int kStudyOk = 0;
+inline constexpr int kStudyVariantFailed = 1;
 
-}  // namespace srlv::cli
+// Runs the study until it ends or `stop` is set (the campaigns then checkpoint and stop); returns
+// kStudyOk, or kStudyVariantFailed when a variant failed. Bad input throws ConfigError.
+int run_study(const StudyOptions& options, const StudySource& study, const std::atomic<bool>& stop);
+
+}  // namespace srlv::coordinator

@@ -70,4 +70,8 @@ Series thinned(Series s, std::size_t max_points);
 // or when it fails, every plot comes back undrawn with the reason (the CSVs are still written).
 std::vector<RenderedPlot> render_plots(const std::vector<Plot>& plots, const std::filesystem::path& report_dir);
 
+// Writes `script` as DIR/NAME.gp and runs gnuplot on it in DIR (the commands' PNG plots beside their
+// data files); a failure is a warning (the data files are there), not an error.
+void run_gnuplot(const std::string& dir, const std::string& name, const std::string& script);
+
 }  // namespace srlv::report

@@ -11,7 +11,7 @@
 #include "srlv/cost/money.hpp"
 #include "srlv/vehicle/vehicle.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 
 struct PricedDesign {
   VehicleDesign design;
@@ -34,4 +34,4 @@ struct PricedOrInfeasible {
 };
 PricedOrInfeasible price_config(const std::string& config_path);
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

@@ -6,9 +6,9 @@
 
 #include "srlv/config/document.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 
 // Reads and parses FILE; throws ConfigError (exit status 2) when it cannot be read or parsed.
 std::unique_ptr<config::Document> load_config(const std::string& path);
 
-}  // namespace srlv::cli
+}  // namespace srlv::report

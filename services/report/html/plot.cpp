@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace srlv::report {
@@ -214,6 +215,12 @@ std::vector<RenderedPlot> render_plots(const std::vector<Plot>& plots, const fs:
     out.push_back(std::move(r));
   }
   return out;
+}
+
+void run_gnuplot(const std::string& dir, const std::string& name, const std::string& script) {
+  std::ofstream(fs::path(dir) / (name + ".gp")) << script;
+  const std::string command = fmt::format("cd '{}' && gnuplot {}.gp", dir, name);
+  if (std::system(command.c_str()) != 0) std::cerr << "warning: gnuplot failed: no plots (the data files and " << name << ".gp are there)\n";
 }
 
 }  // namespace srlv::report

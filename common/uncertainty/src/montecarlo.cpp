@@ -1,14 +1,12 @@
-#include "montecarlo.hpp"
+#include "srlv/uncertainty/montecarlo.hpp"
 
 #include <fmt/format.h>
-
-#include <fstream>
 
 #include "srlv/config/read_cost.hpp"
 #include "srlv/core/error.hpp"
 #include "srlv/cost/money.hpp"
 
-namespace srlv::cli {
+namespace srlv::uncertainty {
 
 problem::Evaluation to_evaluation(const SampleOutcome& o) {
   problem::Evaluation e;
@@ -52,7 +50,7 @@ MonteCarloPlan::MonteCarloPlan(const config::Document& doc)
 std::size_t MonteCarloPlan::vector_size() const { return plain_.size() + (cer_errors_ ? cers_.all().size() : 0); }
 
 std::vector<double> MonteCarloPlan::draw(std::uint64_t seed, std::uint64_t index) const {
-  auto d = uncertainty::draw_sample(plain_, cer_errors_ ? cers_.all().size() : 0, seed, index);
+  auto d = draw_sample(plain_, cer_errors_ ? cers_.all().size() : 0, seed, index);
   d.values.insert(d.values.end(), d.normals.begin(), d.normals.end());
   return d.values;
 }
@@ -108,41 +106,32 @@ MonteCarloReport MonteCarloPlan::summarize(const std::vector<SampleOutcome>& res
   if (nominal_.landed) r.landed_share = static_cast<double>(landed) / n;
   r.price = uncertainty::summarize(r.prices);
   r.gtow = uncertainty::summarize(r.gtows);
-  r.running_price = uncertainty::running_mean(r.prices);
-  r.running_gtow = uncertainty::running_mean(r.gtows);
-  r.price_histogram = uncertainty::histogram(r.prices, 40);
-  r.gtow_histogram = uncertainty::histogram(r.gtows, 40);
+  r.running_price = running_mean(r.prices);
+  r.running_gtow = running_mean(r.gtows);
+  r.price_histogram = histogram(r.prices, 40);
+  r.gtow_histogram = histogram(r.gtows, 40);
   // The mean of every sampled value (drawn again: the draws are a function of seed and index).
   std::vector<double> mean(plain_.size(), 0.0);
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto d = uncertainty::draw_sample(plain_, 0, seed, i);
+    const auto d = draw_sample(plain_, 0, seed, i);
     for (std::size_t k = 0; k < mean.size(); ++k) mean[k] += d.values[k] / n;
   }
   r.mean_parameters = evaluate_values(mean, cers_);
   return r;
 }
 
-nlohmann::json MonteCarloPlan::parameters_json() const {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : plain_) {
-    const char* distribution = p.distribution == uncertainty::Distribution::normal ? "NORMAL" : p.distribution == uncertainty::Distribution::triangular ? "TRIANGULAR" : "UNIFORM";
-    out.push_back({{"path", p.path}, {"nominal", p.nominal}, {"low", p.low()}, {"high", p.high()}, {"distribution", distribution}});
-  }
-  return out;
-}
-
-void MonteCarloPlan::write_samples_csv(const std::string& path, const std::vector<SampleOutcome>& results, std::uint64_t seed) const {
-  std::ofstream f(path);
-  f << "sample";
-  for (const auto& p : plain_) f << ',' << p.path;
-  f << fmt::format(",built,gtow_kg,price_per_flight_{},orbit_reached,landed\n", money_label_);
+std::string MonteCarloPlan::samples_csv(const std::vector<SampleOutcome>& results, std::uint64_t seed) const {
+  std::string f = "sample";
+  for (const auto& p : plain_) f += ',' + p.path;
+  f += fmt::format(",built,gtow_kg,price_per_flight_{},orbit_reached,landed\n", money_label_);
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto d = uncertainty::draw_sample(plain_, 0, seed, i);
-    f << i;
-    for (double v : d.values) f << fmt::format(",{:.9g}", v);
+    const auto d = draw_sample(plain_, 0, seed, i);
+    f += std::to_string(i);
+    for (double v : d.values) f += fmt::format(",{:.9g}", v);
     const auto& s = results[i];
-    f << fmt::format(",{},{:.3f},{:.4f},{},{}\n", s.built, s.gtow_kg, s.price_per_flight, s.orbit_reached, s.landed ? (*s.landed ? "true" : "false") : "");
+    f += fmt::format(",{},{:.3f},{:.4f},{},{}\n", s.built, s.gtow_kg, s.price_per_flight, s.orbit_reached, s.landed ? (*s.landed ? "true" : "false") : "");
   }
+  return f;
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::uncertainty

@@ -6,7 +6,7 @@
 #include "srlv/propulsion/nozzle_separation.hpp"
 #include "text_table.hpp"
 
-namespace srlv::cli {
+namespace srlv::report {
 namespace {
 
 
@@ -118,4 +118,4 @@ std::string vehicle_text(const PricedDesign& priced) {
   return t.render() + "\n" + whole.render();
 }
 
-}  // namespace srlv::cli
+}  // namespace srlv::report
