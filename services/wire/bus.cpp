@@ -2,26 +2,19 @@
 
 #include <dds/dds.h>
 
-#include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <map>
-#include <mutex>
 #include <random>
 #include <stdexcept>
 #include <unistd.h>
 
+#include "dds_check.hpp"
 #include "evaluation.h"
 
 namespace srlv::wire {
 namespace {
 
 constexpr int kMaxTake = 256;
-
-dds_entity_t check(dds_entity_t e, const char* what) {
-  if (e < 0) throw std::runtime_error(std::string("DDS: ") + what + " failed: " + dds_strretcode(e));
-  return e;
-}
 
 char* c_str(const std::string& s) { return const_cast<char*>(s.c_str()); }  // idlc types hold char*; dds_write copies
 
@@ -79,79 +72,11 @@ std::string host_name() {
 
 namespace {
 
-std::string& security_directory() {
-  static std::string dir;
-  return dir;
-}
-
-const char* role_name(Role role) { return role == Role::coordinator ? "coordinator" : role == Role::evaluator ? "evaluator" : "monitor"; }
-
-// "file:/absolute/path" of a file of the security folder, which must exist.
-std::string security_file(const std::string& dir, const std::string& leaf) {
-  std::error_code error;
-  const auto path = std::filesystem::absolute(std::filesystem::path(dir) / leaf, error);
-  if (error || !std::filesystem::is_regular_file(path))
-    throw std::invalid_argument("--security " + dir + ": no " + leaf + " (deploy/security/make-security.sh makes it)");
-  return "file:" + path.string();
-}
-
-// The Cyclone DDS configuration of a secured participant of `role`: CYCLONEDDS_URI (a
-// comma-separated list of files and XML fragments, merged in order) and the Security block.
-std::string secure_config(Role role) {
-  const std::string& dir = security_directory();
-  const std::string name = role_name(role);
-  const std::string ca = security_file(dir, "ca.pem");
-  const std::string block = "<CycloneDDS><Domain id=\"any\"><Security><Authentication><IdentityCA>" + ca +
-                            "</IdentityCA><IdentityCertificate>" + security_file(dir, name + ".pem") + "</IdentityCertificate><PrivateKey>" +
-                            security_file(dir, name + "_key.pem") + "</PrivateKey></Authentication><AccessControl><PermissionsCA>" + ca +
-                            "</PermissionsCA><Governance>" + security_file(dir, "governance.p7s") + "</Governance><Permissions>" +
-                            security_file(dir, "permissions.p7s") + "</Permissions></AccessControl><Cryptographic/></Security></Domain></CycloneDDS>";
-  const char* uri = std::getenv("CYCLONEDDS_URI");
-  return uri && *uri ? std::string(uri) + "," + block : block;
+const char* role_name(Role role) {
+  return role == Role::coordinator ? "coordinator" : role == Role::evaluator ? "evaluator" : "monitor";
 }
 
 }  // namespace
-
-namespace {
-
-// The secured domains of this process, made once, each with a participant of its own that keeps it
-// to the process's exit (then deleted, before the library's own teardown). Cyclone 0.10.2 needs both:
-// a domain deleted with a Bus takes the other Buses' participants along (a study's first campaign to
-// end cut the others off), and once the last participant of a secured domain is gone, a new one
-// fails in the security plugin ("get_identity_token: Invalid handle": a sweep's second campaign).
-std::mutex secured_domains_mutex;
-std::map<int, dds_entity_t>& secured_domains() {
-  static std::map<int, dds_entity_t> domains;
-  return domains;
-}
-
-void delete_secured_domains() {
-  std::lock_guard lock(secured_domains_mutex);
-  for (const auto& [id, domain] : secured_domains()) dds_delete(domain);
-  secured_domains().clear();
-}
-
-void join_secured_domain(int domain, Role role) {
-  std::lock_guard lock(secured_domains_mutex);
-  auto& domains = secured_domains();
-  if (domains.count(domain)) return;
-  const dds_entity_t d = check(dds_create_domain(static_cast<dds_domainid_t>(domain), secure_config(role).c_str()), "create_domain (DDS Security)");
-  if (const dds_entity_t keeper = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr); keeper < 0) {
-    dds_delete(d);
-    check(keeper, "create_participant (DDS Security)");
-  }
-  if (domains.empty()) std::atexit(delete_secured_domains);
-  domains[domain] = d;
-}
-
-}  // namespace
-
-void use_security(const std::string& dir) {
-  for (const char* leaf : {"ca.pem", "governance.p7s", "permissions.p7s"}) security_file(dir, leaf);
-  security_directory() = dir;
-}
-
-const std::string& security_dir() { return security_directory(); }
 
 struct Bus::Entities {
   dds_entity_t participant = 0, publisher = 0, subscriber = 0, waitset = 0, guard = 0;
@@ -217,7 +142,7 @@ Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& 
     if (!security_dir().empty()) {
       // The domain made with the Security block, once per process and domain (with the identity of
       // the role of its first Bus); the later Buses of the domain join it.
-      join_secured_domain(domain, role);
+      join_secured_domain(domain, role_name(role));
     }
     e.participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
     const std::string partition = role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign;

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "security.hpp"
+
 namespace srlv::wire {
 
 // The version an evaluator must share with its coordinator.
@@ -105,14 +107,6 @@ struct ProgressMessage {
 };
 
 enum class Role { coordinator, evaluator, monitor };  // a monitor watches every campaign ("srlv/*")
-
-// DDS Security (deploy/security/make-security.sh): every Bus this process creates from now on
-// authenticates with the identity of its role in `dir` (ca.pem, <role>.pem, <role>_key.pem,
-// governance.p7s, permissions.p7s): its domain is created with CYCLONEDDS_URI plus a Security block.
-// Throws std::invalid_argument when a file is missing. security_dir() is "" until then; evaluator
-// processes started by a campaign get it as their --security.
-void use_security(const std::string& dir);
-const std::string& security_dir();
 
 // The partition of the assignments addressed to one evaluator: only its reader is in it, so an
 // evaluator receives its own chunks and no other's (a wildcard id, "*", reads them all: refused by
