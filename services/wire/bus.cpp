@@ -10,6 +10,7 @@
 
 #include "dds_check.hpp"
 #include "evaluation.h"
+#include "qos.hpp"
 
 namespace srlv::wire {
 namespace {
@@ -54,11 +55,17 @@ void take_all(dds_entity_t reader, F&& on) {
   }
 }
 
+const char* role_name(Role role) {
+  return role == Role::coordinator ? "coordinator" : role == Role::evaluator ? "evaluator" : "monitor";
+}
+
 }  // namespace
 
 std::string model_version() { return "srlv-model-1"; }
 
-std::string assignment_partition(const std::string& campaign, const std::string& evaluator) { return "srlv/" + campaign + "/" + evaluator; }
+std::string assignment_partition(const std::string& campaign, const std::string& evaluator) {
+  return "srlv/" + campaign + "/" + evaluator;
+}
 
 bool addressable_evaluator_id(const std::string& evaluator) {
   return !evaluator.empty() && evaluator.find_first_of("*?[]\\") == std::string::npos;
@@ -70,21 +77,13 @@ std::string host_name() {
   return name;
 }
 
-namespace {
-
-const char* role_name(Role role) {
-  return role == Role::coordinator ? "coordinator" : role == Role::evaluator ? "evaluator" : "monitor";
-}
-
-}  // namespace
-
 struct Bus::Entities {
   dds_entity_t participant = 0, publisher = 0, subscriber = 0, waitset = 0, guard = 0;
   dds_entity_t problem_topic = 0, assignment_topic = 0, result_topic = 0, status_topic = 0, progress_topic = 0;
   dds_entity_t progress_writer = 0, progress_reader = 0;
   dds_entity_t problem_writer = 0, result_writer = 0, status_writer = 0;
   dds_entity_t problem_reader = 0, assignment_reader = 0, result_reader = 0, status_reader = 0;
-  dds_qos_t* work_qos = nullptr;  // Assignment, Result: for the writers made per evaluator
+  QosProfiles qos;  // work: also for the writers made per evaluator
   struct Addressed {
     dds_entity_t publisher = 0, writer = 0;
   };
@@ -92,6 +91,73 @@ struct Bus::Entities {
   std::string campaign, coordinator_id;
   std::uint64_t nonce = 0, problem_hash = 0;
   std::map<dds_instance_handle_t, Sender> senders;  // writer -> its participant, while matched
+
+  // Deletes every entity, a half-built bus's too: peers see our writers go at once (notes/dds.md section 4.4).
+  ~Entities() {
+    if (participant > 0) dds_delete(participant);
+  }
+
+  // Only the topics this role writes or reads: with DDS Security a participant may create a topic
+  // only where its permissions grant it (make-security.sh grants each role its own topics).
+  void make_topics(Role role) {
+    if (role != Role::monitor) {
+      problem_topic = make_topic(srlv_wire_Problem_desc, "srlv_Problem", qos.durable, "create_topic Problem");
+      assignment_topic = make_topic(srlv_wire_Assignment_desc, "srlv_Assignment", qos.work, "create_topic Assignment");
+      result_topic = make_topic(srlv_wire_Result_desc, "srlv_Result", qos.work, "create_topic Result");
+    }
+    if (role != Role::evaluator)
+      progress_topic = make_topic(srlv_wire_Progress_desc, "srlv_Progress", qos.durable, "create_topic Progress");
+    status_topic =
+        make_topic(srlv_wire_EvaluatorStatus_desc, "srlv_EvaluatorStatus", qos.status, "create_topic EvaluatorStatus");
+  }
+
+  dds_entity_t make_topic(const dds_topic_descriptor_t& type, const char* name, const Qos& topic_qos,
+                          const char* what) {
+    return check(dds_create_topic(participant, &type, name, topic_qos.get(), nullptr), what);
+  }
+
+  // Only readers that this role takes from are on the wait set: a reader whose data is never taken
+  // keeps DATA_AVAILABLE set and the wait set would never sleep (an idle evaluator spun at 99 %).
+  dds_entity_t make_reader(dds_entity_t topic, const Qos& reader_qos, bool on_waitset = true) {
+    const dds_entity_t r = check(dds_create_reader(subscriber, topic, reader_qos.get(), nullptr), "create_reader");
+    if (on_waitset) {
+      dds_set_status_mask(r, DDS_DATA_AVAILABLE_STATUS);
+      dds_waitset_attach(waitset, r, r);
+    }
+    return r;
+  }
+
+  dds_entity_t make_writer(dds_entity_t topic, const Qos& writer_qos, const char* what) {
+    return check(dds_create_writer(publisher, topic, writer_qos.get(), nullptr), what);
+  }
+
+  void make_monitor() {
+    status_reader = make_reader(status_topic, qos.status);
+    progress_reader = make_reader(progress_topic, qos.durable);
+  }
+
+  void make_coordinator() {
+    status_reader = make_reader(status_topic, qos.status);
+    progress_writer = make_writer(progress_topic, qos.durable, "create_writer Progress");
+    problem_writer = make_writer(problem_topic, qos.durable, "create_writer Problem");
+    result_reader = make_reader(result_topic, qos.work);
+    problem_reader = make_reader(problem_topic, qos.problem_reader, false);  // polled: another owner of the id
+  }
+
+  void make_evaluator(const std::string& evaluator) {
+    result_writer = make_writer(result_topic, qos.work, "create_writer Result");
+    status_writer = make_writer(status_topic, qos.status, "create_writer EvaluatorStatus");
+    problem_reader = make_reader(problem_topic, qos.problem_reader);
+    // The assignments addressed to this evaluator: a subscriber of its own partition.
+    if (evaluator.empty()) throw std::invalid_argument("an evaluator's bus needs the evaluator's id");
+    const Qos partition = partition_qos(assignment_partition(campaign, evaluator));
+    const dds_entity_t addressed =
+        check(dds_create_subscriber(participant, partition.get(), nullptr), "create_subscriber (assignments)");
+    assignment_reader =
+        check(dds_create_reader(addressed, assignment_topic, qos.work.get(), nullptr), "create_reader Assignment");
+    dds_set_status_mask(assignment_reader, DDS_DATA_AVAILABLE_STATUS);
+    dds_waitset_attach(waitset, assignment_reader, assignment_reader);
+  }
 
   // The participant of the writer of a sample that `reader` took.
   Sender sender_of(dds_entity_t reader, dds_instance_handle_t writer) {
@@ -113,11 +179,10 @@ struct Bus::Entities {
   dds_entity_t addressed_writer(const std::string& evaluator) {
     auto& a = assignment_writers[evaluator];
     if (a.writer > 0) return a.writer;
-    dds_qos_t* pq = dds_create_qos();
-    dds_qset_partition1(pq, assignment_partition(campaign, evaluator).c_str());
-    a.publisher = check(dds_create_publisher(participant, pq, nullptr), "create_publisher (assignments)");
-    dds_delete_qos(pq);
-    a.writer = check(dds_create_writer(a.publisher, assignment_topic, work_qos, nullptr), "create_writer Assignment");
+    const Qos partition = partition_qos(assignment_partition(campaign, evaluator));
+    a.publisher = check(dds_create_publisher(participant, partition.get(), nullptr), "create_publisher (assignments)");
+    a.writer =
+        check(dds_create_writer(a.publisher, assignment_topic, qos.work.get(), nullptr), "create_writer Assignment");
     return a.writer;
   }
 
@@ -132,110 +197,34 @@ struct Bus::Entities {
   }
 };
 
-Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& evaluator) : e_(new Entities) {
+Bus::Bus(int domain, const std::string& campaign, Role role, const std::string& evaluator)
+    : e_(std::make_unique<Entities>()) {
   auto& e = *e_;
   e.campaign = campaign;
   std::random_device random;
   e.nonce = (static_cast<std::uint64_t>(random()) << 32) ^ random();
   e.coordinator_id = host_name() + ":" + std::to_string(getpid()) + ":" + std::to_string(e.nonce);
-  try {
-    if (!security_dir().empty()) {
-      // The domain made with the Security block, once per process and domain (with the identity of
-      // the role of its first Bus); the later Buses of the domain join it.
-      join_secured_domain(domain, role_name(role));
-    }
-    e.participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
-    const std::string partition = role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign;
-    dds_qos_t* pq = dds_create_qos();
-    dds_qset_partition1(pq, partition.c_str());
-    e.publisher = check(dds_create_publisher(e.participant, pq, nullptr), "create_publisher");
-    e.subscriber = check(dds_create_subscriber(e.participant, pq, nullptr), "create_subscriber");
-    dds_delete_qos(pq);
-
-    dds_qos_t* durable = dds_create_qos();  // Problem, EvaluatorStatus
-    dds_qset_reliability(durable, DDS_RELIABILITY_RELIABLE, DDS_MSECS(200));
-    dds_qset_durability(durable, DDS_DURABILITY_TRANSIENT_LOCAL);
-    dds_qset_history(durable, DDS_HISTORY_KEEP_LAST, 1);
-    dds_qos_t* status_qos = dds_create_qos();
-    dds_copy_qos(status_qos, durable);
-    dds_qset_liveliness(status_qos, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(2));
-    dds_qos_t* work = dds_create_qos();  // Assignment, Result
-    dds_qset_reliability(work, DDS_RELIABILITY_RELIABLE, DDS_MSECS(200));
-    dds_qset_history(work, DDS_HISTORY_KEEP_ALL, 0);
-    e.work_qos = dds_create_qos();
-    dds_copy_qos(e.work_qos, work);
-
-    // Only the topics this role writes or reads: with DDS Security a participant may create a topic
-    // only where its permissions grant it (make-security.sh grants each role its own topics).
-    const bool monitor = role == Role::monitor;
-    if (!monitor) {
-      e.problem_topic = check(dds_create_topic(e.participant, &srlv_wire_Problem_desc, "srlv_Problem", durable, nullptr), "create_topic Problem");
-      e.assignment_topic = check(dds_create_topic(e.participant, &srlv_wire_Assignment_desc, "srlv_Assignment", work, nullptr), "create_topic Assignment");
-      e.result_topic = check(dds_create_topic(e.participant, &srlv_wire_Result_desc, "srlv_Result", work, nullptr), "create_topic Result");
-    }
-    if (role != Role::evaluator)
-      e.progress_topic = check(dds_create_topic(e.participant, &srlv_wire_Progress_desc, "srlv_Progress", durable, nullptr), "create_topic Progress");
-    e.status_topic = check(dds_create_topic(e.participant, &srlv_wire_EvaluatorStatus_desc, "srlv_EvaluatorStatus", status_qos, nullptr),
-                           "create_topic EvaluatorStatus");
-
-    e.waitset = check(dds_create_waitset(e.participant), "create_waitset");
-    e.guard = check(dds_create_guardcondition(e.participant), "create_guardcondition");
-    dds_waitset_attach(e.waitset, e.guard, 0);
-    // Only readers that this role takes from are on the wait set: a reader whose data is never taken
-    // keeps DATA_AVAILABLE set and the wait set would never sleep (an idle evaluator spun at 99 %).
-    const auto reader = [&](dds_entity_t topic, dds_qos_t* qos, bool on_waitset = true) {
-      const dds_entity_t r = check(dds_create_reader(e.subscriber, topic, qos, nullptr), "create_reader");
-      if (on_waitset) {
-        dds_set_status_mask(r, DDS_DATA_AVAILABLE_STATUS);
-        dds_waitset_attach(e.waitset, r, r);
-      }
-      return r;
-    };
-    // Problems: several writers may share the campaign's instance (a foreign one among them): keep
-    // a sample of each.
-    dds_qos_t* problem_qos = dds_create_qos();
-    dds_copy_qos(problem_qos, durable);
-    dds_qset_history(problem_qos, DDS_HISTORY_KEEP_LAST, 8);
-    if (role == Role::monitor) {
-      e.status_reader = reader(e.status_topic, status_qos);
-      e.progress_reader = reader(e.progress_topic, durable);
-    } else if (role == Role::coordinator) {
-      e.status_reader = reader(e.status_topic, status_qos);
-      e.progress_writer = check(dds_create_writer(e.publisher, e.progress_topic, durable, nullptr), "create_writer Progress");
-      e.problem_writer = check(dds_create_writer(e.publisher, e.problem_topic, durable, nullptr), "create_writer Problem");
-      e.result_reader = reader(e.result_topic, work);
-      e.problem_reader = reader(e.problem_topic, problem_qos, false);  // polled: another owner of the id
-    } else {
-      e.result_writer = check(dds_create_writer(e.publisher, e.result_topic, work, nullptr), "create_writer Result");
-      e.status_writer = check(dds_create_writer(e.publisher, e.status_topic, status_qos, nullptr), "create_writer EvaluatorStatus");
-      e.problem_reader = reader(e.problem_topic, problem_qos);
-      // The assignments addressed to this evaluator: a subscriber of its own partition.
-      if (evaluator.empty()) throw std::invalid_argument("an evaluator's bus needs the evaluator's id");
-      dds_qos_t* aq = dds_create_qos();
-      dds_qset_partition1(aq, assignment_partition(campaign, evaluator).c_str());
-      const dds_entity_t addressed = check(dds_create_subscriber(e.participant, aq, nullptr), "create_subscriber (assignments)");
-      dds_delete_qos(aq);
-      e.assignment_reader = check(dds_create_reader(addressed, e.assignment_topic, work, nullptr), "create_reader Assignment");
-      dds_set_status_mask(e.assignment_reader, DDS_DATA_AVAILABLE_STATUS);
-      dds_waitset_attach(e.waitset, e.assignment_reader, e.assignment_reader);
-    }
-    dds_delete_qos(problem_qos);
-    dds_delete_qos(durable);
-    dds_delete_qos(status_qos);
-    dds_delete_qos(work);
-  } catch (...) {
-    if (e.participant > 0) dds_delete(e.participant);
-    if (e.work_qos) dds_delete_qos(e.work_qos);
-    delete e_;
-    throw;
+  // The domain made with the Security block, once per process and domain (with the identity of the
+  // role of its first Bus); the later Buses of the domain join it.
+  if (!security_dir().empty()) join_secured_domain(domain, role_name(role));
+  e.participant =
+      check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "create_participant");
+  const Qos partition = partition_qos(role == Role::monitor ? std::string("srlv/*") : "srlv/" + campaign);
+  e.publisher = check(dds_create_publisher(e.participant, partition.get(), nullptr), "create_publisher");
+  e.subscriber = check(dds_create_subscriber(e.participant, partition.get(), nullptr), "create_subscriber");
+  e.qos = qos_profiles();
+  e.make_topics(role);
+  e.waitset = check(dds_create_waitset(e.participant), "create_waitset");
+  e.guard = check(dds_create_guardcondition(e.participant), "create_guardcondition");
+  dds_waitset_attach(e.waitset, e.guard, 0);
+  switch (role) {
+    case Role::monitor: e.make_monitor(); break;
+    case Role::coordinator: e.make_coordinator(); break;
+    case Role::evaluator: e.make_evaluator(evaluator); break;
   }
 }
 
-Bus::~Bus() {
-  dds_delete(e_->participant);  // peers see our writers go at once (notes/dds.md section 4.4)
-  dds_delete_qos(e_->work_qos);
-  delete e_;
-}
+Bus::~Bus() = default;
 
 std::uint64_t Bus::nonce() const { return e_->nonce; }
 const std::string& Bus::coordinator_id() const { return e_->coordinator_id; }

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -164,7 +165,7 @@ class Bus {
 
  private:
   struct Entities;
-  Entities* e_;
+  std::unique_ptr<Entities> e_;
 };
 
 }  // namespace srlv::wire
