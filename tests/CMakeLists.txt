@@ -136,3 +136,7 @@ add_test(NAME regression_goldens
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden ${CMAKE_CURRENT_BINARY_DIR}/regression)
 set_tests_properties(regression_goldens PROPERTIES LABELS regression TIMEOUT 300)
+
+# The wire's conversions between the C++ messages and the idlc C structs, through their CDR encoding,
+# without a DDS participant.
+srlv_add_test(unit_wire SOURCES unit/wire/convert_test.cpp DEPENDS srlv_wire LABELS unit)

@@ -8,38 +8,14 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "convert.hpp"
 #include "dds_check.hpp"
-#include "evaluation.h"
 #include "qos.hpp"
 
 namespace srlv::wire {
 namespace {
 
 constexpr int kMaxTake = 256;
-
-char* c_str(const std::string& s) { return const_cast<char*>(s.c_str()); }  // idlc types hold char*; dds_write copies
-
-std::string str(const char* s) { return s ? std::string(s) : std::string(); }
-
-dds_sequence_double sequence_of(const std::vector<double>& v) {
-  dds_sequence_double s{};
-  s._length = s._maximum = static_cast<uint32_t>(v.size());
-  s._buffer = const_cast<double*>(v.data());
-  s._release = false;
-  return s;
-}
-
-std::vector<double> vector_of(const dds_sequence_double& s) { return std::vector<double>(s._buffer, s._buffer + s._length); }
-
-// A sequence of idlc structs over `items`, which must outlive it (dds_write copies).
-template <class Sequence, class Item>
-Sequence sequence_over(std::vector<Item>& items) {
-  Sequence s{};
-  s._length = s._maximum = static_cast<uint32_t>(items.size());
-  s._buffer = items.data();
-  s._release = false;
-  return s;
-}
 
 // Takes every available sample of `reader`, calling on(sample, info) for each.
 template <class T, class F>
@@ -231,20 +207,18 @@ const std::string& Bus::coordinator_id() const { return e_->coordinator_id; }
 std::uint64_t Bus::published_problem_hash() const { return e_->problem_hash; }
 
 void Bus::publish(const ProblemMessage& m) {
-  const std::string& coordinator = m.coordinator.empty() ? e_->coordinator_id : m.coordinator;
-  srlv_wire_Problem s{c_str(m.campaign), c_str(m.config_text), c_str(m.model_version), m.config_hash, c_str(coordinator)};
+  srlv_wire_Problem s = to_wire(m);
+  if (m.coordinator.empty()) s.coordinator = const_cast<char*>(e_->coordinator_id.c_str());  // only read
   check(dds_write(e_->problem_writer, &s), "write Problem");
   e_->problem_hash = m.config_hash;
 }
 
 bool Bus::publish(const AssignmentMessage& m) {
-  if (!addressable_evaluator_id(m.evaluator)) throw std::invalid_argument("not an evaluator id of a partition: " + m.evaluator);
-  std::vector<srlv_wire_Candidate> candidates;
-  candidates.reserve(m.candidates.size());
-  for (const auto& c : m.candidates) candidates.push_back({c.index, sequence_of(c.x)});
-  srlv_wire_Assignment s{c_str(m.campaign), c_str(m.evaluator), m.batch, m.chunk, m.problem_hash, e_->nonce,
-                         sequence_over<dds_sequence_srlv_wire_Candidate>(candidates)};
-  const dds_return_t rc = dds_write(e_->addressed_writer(m.evaluator), &s);
+  if (!addressable_evaluator_id(m.evaluator))
+    throw std::invalid_argument("not an evaluator id of a partition: " + m.evaluator);
+  WireAssignment s(m);
+  s.sample.owner = e_->nonce;
+  const dds_return_t rc = dds_write(e_->addressed_writer(m.evaluator), &s.sample);
   if (rc == DDS_RETCODE_TIMEOUT) return false;
   check(rc, "write Assignment");
   return true;
@@ -264,49 +238,30 @@ void Bus::forget_evaluator(const std::string& evaluator) {
 }
 
 void Bus::publish(const ResultMessage& m) {
-  std::vector<srlv_wire_Outcome> outcomes;
-  outcomes.reserve(m.outcomes.size());
-  for (const auto& o : m.outcomes)
-    outcomes.push_back({o.index, sequence_of(o.objectives), o.violation, o.fitness_case, o.price_per_flight, o.gtow_kg,
-                        static_cast<uint8_t>(o.landing), o.seconds, c_str(o.error)});
-  srlv_wire_Result s{c_str(m.campaign), c_str(m.evaluator), m.batch, m.chunk, m.problem_hash, m.owner,
-                     sequence_over<dds_sequence_srlv_wire_Outcome>(outcomes)};
-  check(dds_write(e_->result_writer, &s), "write Result");
+  const WireResult s(m);
+  check(dds_write(e_->result_writer, &s.sample), "write Result");
 }
 
 void Bus::publish(const StatusMessage& m) {
-  srlv_wire_EvaluatorStatus s{c_str(m.evaluator), c_str(m.host), m.pid, m.capacity, m.load, c_str(m.model_version), c_str(m.campaign)};
+  const srlv_wire_EvaluatorStatus s = to_wire(m);
   check(dds_write(e_->status_writer, &s), "write EvaluatorStatus");
 }
 
 void Bus::publish(const ProgressMessage& m) {
-  srlv_wire_Progress s{c_str(m.campaign),      c_str(m.state),     m.generation,         m.generations,
-                       m.evaluations,          m.evaluations_per_s, m.best_fitness,      m.best_price_per_flight,
-                       m.best_reaches_orbit,   m.feasible_fraction, m.live_evaluators,   sequence_of(m.best_design),
-                       sequence_of(m.island_best_fitness)};
+  const srlv_wire_Progress s = to_wire(m);
   check(dds_write(e_->progress_writer, &s), "write Progress");
 }
 
 void Bus::take_progress(const std::function<void(ProgressMessage&&)>& on) {
-  take_all<srlv_wire_Progress>(e_->progress_reader, [&](const srlv_wire_Progress& s, const dds_sample_info_t& info) {
-    if (!info.valid_data) return;
-    on({str(s.campaign), str(s.state), s.generation, s.generations, s.evaluations, s.evaluations_per_s, s.best_fitness,
-        s.best_price_per_flight, s.best_reaches_orbit, s.feasible_fraction, s.live_evaluators, vector_of(s.best_design),
-        vector_of(s.island_best_fitness)});
+  take_all<srlv_wire_Progress>(e_->progress_reader, [&](const auto& s, const dds_sample_info_t& info) {
+    if (info.valid_data) on(from_wire(s));
   });
 }
 
 void Bus::take_results(const std::function<void(ResultMessage&&)>& on) {
-  take_all<srlv_wire_Result>(e_->result_reader, [&](const srlv_wire_Result& s, const dds_sample_info_t& info) {
+  take_all<srlv_wire_Result>(e_->result_reader, [&](const auto& s, const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    ResultMessage m{str(s.campaign), str(s.evaluator), s.batch, s.chunk, {}, s.problem_hash, s.owner};
-    m.outcomes.reserve(s.outcomes._length);
-    for (uint32_t i = 0; i < s.outcomes._length; ++i) {
-      const auto& o = s.outcomes._buffer[i];
-      const auto landing = o.landing <= 2 ? static_cast<Landing>(o.landing) : Landing::not_flown;
-      m.outcomes.push_back({o.index, vector_of(o.objectives), o.violation, o.fitness_case, o.price_per_flight, o.gtow_kg, landing, o.seconds,
-                            str(o.error)});
-    }
+    ResultMessage m = from_wire(s);
     m.sender = e_->sender_of(e_->result_reader, info.publication_handle);
     on(std::move(m));
   });
@@ -314,8 +269,8 @@ void Bus::take_results(const std::function<void(ResultMessage&&)>& on) {
 
 void Bus::take_statuses(const std::function<void(StatusMessage&&)>& on) {
   if (e_->status_reader <= 0) return;
-  take_all<srlv_wire_EvaluatorStatus>(e_->status_reader, [&](const srlv_wire_EvaluatorStatus& s, const dds_sample_info_t& info) {
-    StatusMessage m{str(s.evaluator), str(s.host), s.pid, s.capacity, s.load, str(s.model_version), str(s.campaign), true};
+  take_all<srlv_wire_EvaluatorStatus>(e_->status_reader, [&](const auto& s, const dds_sample_info_t& info) {
+    StatusMessage m = from_wire(s);
     // An invalid sample carries only the key: the instance is gone (disposed or no writer alive).
     m.alive = info.valid_data && info.instance_state == DDS_IST_ALIVE;
     m.sender = e_->sender_of(e_->status_reader, info.publication_handle);
@@ -324,14 +279,8 @@ void Bus::take_statuses(const std::function<void(StatusMessage&&)>& on) {
 }
 
 void Bus::take_problems(const std::function<void(ProblemMessage&&)>& on) {
-  take_all<srlv_wire_Problem>(e_->problem_reader, [&](const srlv_wire_Problem& s, const dds_sample_info_t& info) {
-    ProblemMessage m{str(s.campaign), {}, {}, 0, {}};  // an invalid sample carries only the key
-    if (info.valid_data) {
-      m.config_text = str(s.config_text);
-      m.model_version = str(s.model_version);
-      m.config_hash = s.config_hash;
-      m.coordinator = str(s.coordinator);
-    }
+  take_all<srlv_wire_Problem>(e_->problem_reader, [&](const auto& s, const dds_sample_info_t& info) {
+    ProblemMessage m = info.valid_data ? from_wire(s) : problem_key(s);
     m.alive = info.valid_data && info.instance_state == DDS_IST_ALIVE;
     m.sender = e_->sender_of(e_->problem_reader, info.publication_handle);
     on(std::move(m));
@@ -342,11 +291,9 @@ std::vector<Sender> Bus::problem_senders() { return e_->matched_senders(e_->prob
 std::vector<Sender> Bus::assignment_senders() { return e_->matched_senders(e_->assignment_reader); }
 
 void Bus::take_assignments(const std::function<void(AssignmentMessage&&)>& on) {
-  take_all<srlv_wire_Assignment>(e_->assignment_reader, [&](const srlv_wire_Assignment& s, const dds_sample_info_t& info) {
+  take_all<srlv_wire_Assignment>(e_->assignment_reader, [&](const auto& s, const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    AssignmentMessage m{str(s.campaign), str(s.evaluator), s.batch, s.chunk, {}, s.problem_hash, s.owner};
-    m.candidates.reserve(s.candidates._length);
-    for (uint32_t i = 0; i < s.candidates._length; ++i) m.candidates.push_back({s.candidates._buffer[i].index, vector_of(s.candidates._buffer[i].x)});
+    AssignmentMessage m = from_wire(s);
     m.sender = e_->sender_of(e_->assignment_reader, info.publication_handle);
     on(std::move(m));
   });

@@ -1,8 +1,9 @@
 #pragma once
-// The DDS side of a campaign, in one place: participant, partition, topics, QoS, and the
-// conversions between the idlc C types and the project's value types. Nothing of DDS leaks out.
+// The DDS side of a campaign: participant, partitions, topics and the entities of each role. Nothing of
+// DDS leaks out. Its parts: messages.hpp (the C++ messages), convert.hpp (those <-> the idlc C structs),
+// qos.hpp (the QoS profiles), security.hpp (DDS Security, a setting of the process).
 //
-// QoS (notes/dds.md section 4.1): Problem RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1; Assignment and
+// QoS (notes/dds.md section 4.1, qos.hpp): Problem RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1; Assignment and
 // Result RELIABLE + KEEP_ALL; EvaluatorStatus RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1 with
 // AUTOMATIC liveliness (lease 2 s): a killed evaluator's instance goes NOT_ALIVE, and its candidates
 // are assigned again. Every entity lives in the partition "srlv/<campaign>", but the assignments:
@@ -20,10 +21,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "messages.hpp"
 #include "security.hpp"
 
 namespace srlv::wire {
@@ -32,80 +33,6 @@ namespace srlv::wire {
 std::string model_version();
 // This machine's host name (for evaluator and campaign ids).
 std::string host_name();
-
-// A participant on the bus (0: unknown, its writer is no longer matched).
-using Sender = std::uint64_t;
-
-struct ProblemMessage {
-  std::string campaign, config_text, model_version;
-  std::uint64_t config_hash = 0;
-  std::string coordinator;  // the owner's id (host:pid:nonce)
-  Sender sender = 0;        // taken: the participant that wrote it
-  bool alive = true;        // taken: false when its writer disposed it or went away
-};
-
-// A design vector of a batch, by its index in the batch.
-struct Candidate {
-  std::uint32_t index = 0;
-  std::vector<double> x;
-};
-
-// A chunk of a batch's candidates for one evaluator, written in that evaluator's own partition.
-struct AssignmentMessage {
-  std::string campaign, evaluator;
-  std::uint64_t batch = 0;
-  std::uint32_t chunk = 0;
-  std::vector<Candidate> candidates;
-  std::uint64_t problem_hash = 0;  // the Problem's config_hash
-  std::uint64_t owner = 0;         // the coordinator's nonce (set by publish)
-  Sender sender = 0;               // taken: the participant that wrote it
-};
-
-// Whether a candidate's first stage landed (a return flown in the evaluation).
-enum class Landing : std::uint8_t { not_flown = 0, landed = 1, missed = 2 };
-
-// What an evaluator found for one candidate.
-struct Outcome {
-  std::uint32_t index = 0;
-  std::vector<double> objectives;
-  double violation = 0;
-  int fitness_case = 0;
-  double price_per_flight = 0, gtow_kg = 0;
-  Landing landing = Landing::not_flown;
-  double seconds = 0;
-  std::string error;  // empty, or why the candidate could not be evaluated
-};
-
-// The outcomes of one chunk.
-struct ResultMessage {
-  std::string campaign, evaluator;
-  std::uint64_t batch = 0;
-  std::uint32_t chunk = 0;
-  std::vector<Outcome> outcomes;
-  std::uint64_t problem_hash = 0;  // the hash of the Assignment it answers
-  std::uint64_t owner = 0;         // the Assignment's owner nonce
-  Sender sender = 0;               // taken: the participant that wrote it
-};
-
-struct StatusMessage {
-  std::string evaluator, host;
-  int pid = 0;
-  std::uint32_t capacity = 0, load = 0;
-  std::string model_version, campaign;
-  bool alive = true;  // false: the evaluator is gone (disposed, or its liveliness lost)
-  Sender sender = 0;  // taken: the participant that wrote it
-};
-
-struct ProgressMessage {
-  std::string campaign, state;
-  std::int64_t generation = 0, generations = 0, evaluations = 0;
-  double evaluations_per_s = 0, best_fitness = 0, best_price_per_flight = 0;
-  bool best_reaches_orbit = false;
-  double feasible_fraction = 0;
-  std::uint32_t live_evaluators = 0;
-  std::vector<double> best_design;
-  std::vector<double> island_best_fitness;
-};
 
 enum class Role { coordinator, evaluator, monitor };  // a monitor watches every campaign ("srlv/*")
 
