@@ -120,7 +120,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   const auto waiting_since = Clock::now();
   for (update_evaluators(); live_.empty(); update_evaluators()) {
     if (Clock::now() - waiting_since > settings_.evaluator_wait) throw std::runtime_error("no evaluator joined the campaign " + campaign_);
-    bus_.wait(100);
+    bus_.wait(std::chrono::milliseconds(100));
     check_ownership(claiming);
   }
 
@@ -343,7 +343,7 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   auto alone_since = Clock::now();
   while (left > 0 || (claiming && Clock::now() - created_ < kClaimWindow)) {
     if (claiming) check_ownership(true);
-    bus_.wait(queue.empty() && !claiming ? 100 : 10);
+    bus_.wait(std::chrono::milliseconds(queue.empty() && !claiming ? 100 : 10));
     bus_.take_results(on_result);
     update_evaluators();
     const auto now = Clock::now();

@@ -298,7 +298,7 @@ int serve(const Options& o) {
   const int slice_ms = std::max(10, 200 / static_cast<int>(served.size()));
   while (!stop_requested) {
     for (auto& c : served) {
-      c.bus->wait(slice_ms);
+      c.bus->wait(std::chrono::milliseconds(slice_ms));
       take_problems(c, id);
       serve_assignments(c, id, workers, o.null_evaluation);
     }

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
       // Discovery and the durable topics' history take a moment to arrive.
       const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2500);
       while (std::chrono::steady_clock::now() < until) {
-        bus.wait(100);
+        bus.wait(std::chrono::milliseconds(100));
         gather(bus, view);
       }
       std::cout << (json ? snapshot_json(view).dump(2) + "\n" : snapshot_text(view));
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     while (!stop_requested) {
       const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<int>(interval_s * 1000));
       while (std::chrono::steady_clock::now() < until && !stop_requested) {
-        bus.wait(100);
+        bus.wait(std::chrono::milliseconds(100));
         gather(bus, view);
       }
       std::cout << "\x1b[2J\x1b[H" << snapshot_text(view) << std::flush;

@@ -299,9 +299,9 @@ void Bus::take_assignments(const std::function<void(AssignmentMessage&&)>& on) {
   });
 }
 
-void Bus::wait(int timeout_ms) {
+void Bus::wait(std::chrono::nanoseconds timeout) {
   dds_attach_t triggered[8];
-  dds_waitset_wait(e_->waitset, triggered, 8, DDS_MSECS(timeout_ms));
+  dds_waitset_wait(e_->waitset, triggered, 8, timeout.count());  // dds_duration_t: nanoseconds
   dds_set_guardcondition(e_->guard, false);
 }
 

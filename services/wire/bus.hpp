@@ -18,6 +18,7 @@
 // steering a campaign by claiming others' names or problems, not one that joins as an evaluator of
 // its own and lies, nor one that impersonates a GUID on the wire. Only DDS Security keeps those out.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -86,8 +87,8 @@ class Bus {
   void publish(const ResultMessage& m);
   void publish(const StatusMessage& m);
 
-  // Blocks until data arrives on a reader of this role, or the timeout (ms) passes, or wake() is called.
-  void wait(int timeout_ms);
+  // Blocks until data arrives on a reader of this role, or `timeout` passes, or wake() is called.
+  void wait(std::chrono::nanoseconds timeout);
   void wake();
 
  private:

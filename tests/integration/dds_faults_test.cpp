@@ -29,7 +29,7 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
     wire::StatusMessage status{id, "faulty", 1, 1, 0, wire::model_version(), campaign, true};
     peer.publish(status);
     while (!stop) {
-      peer.wait(50);
+      peer.wait(std::chrono::milliseconds(50));
       peer.take_assignments([&](wire::AssignmentMessage&& a) {
         if (a.evaluator != id) return;
         wire::ResultMessage r{campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     auto heartbeat = std::chrono::steady_clock::now();
     if (mode != "forge") bus.publish(status);
     while (running()) {
-      bus.wait(50);
+      bus.wait(std::chrono::milliseconds(50));
       bus.take_problems([](wire::ProblemMessage&&) {});
       bus.take_assignments([&](wire::AssignmentMessage&& a) {
         if (mode == "ghost") {
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
       });
       bus.take_results([](wire::ResultMessage&&) {});
       bus.take_statuses([](wire::StatusMessage&&) {});
-      bus.wait(50);
+      bus.wait(std::chrono::milliseconds(50));
     }
     std::cout << "problems " << count << std::endl;
     return 0;
