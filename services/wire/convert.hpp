@@ -1,6 +1,8 @@
 #pragma once
-// The idlc C structs of idl/srlv/evaluation.idl <-> the C++ messages (messages.hpp), field by name:
-// a field renamed, added or moved in the IDL fails to compile here instead of taking another's value.
+// The idlc C structs of idl/srlv/evaluation.idl <-> the C++ messages (messages.hpp), field by name
+// (designated initialisers): a field renamed or moved in the IDL fails to compile here instead of
+// taking another's value. Struct and message share their field names and order, so one mapping per
+// type serves both ways.
 //
 // to_wire: a struct that borrows the message's strings and vectors (idlc types hold char* and bare
 // buffers; dds_write serialises the struct at once, so nothing is copied). It is valid while the

@@ -1,13 +1,16 @@
 // The conversion of every message to its idlc struct and back (services/wire/convert.hpp), with no DDS
 // participant. Every field gets a value that no other field of its type has, so two fields swapped show
 // as two failures; the expectation is the identity (what goes in comes out, field by field). The struct
-// is checked field by name, then encoded as a writer encodes it (Cyclone DDS's CDR stream of the type)
-// and decoded as a reader's sample, which owns its strings and buffers, before the conversion back.
+// is checked field by name against the values put in, then encoded as a writer encodes it (Cyclone
+// DDS's CDR stream of the type) and decoded as a reader's sample, which owns its strings and buffers;
+// the message converted back from it is checked against the same values.
 #include <gtest/gtest.h>
 
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,26 +45,46 @@ class Decoded {
   T value_{};
 };
 
+// A field read alike from the struct and from the message (the two share their field names), so that one
+// check serves both.
+std::string text(const char* s) { return s; }
+std::string text(const std::string& s) { return s; }
 std::vector<double> values(const dds_sequence_double& s) {
   return std::vector<double>(s._buffer, s._buffer + s._length);
+}
+std::vector<double> values(const std::vector<double>& v) { return v; }
+template <class Sequence>
+std::size_t count(const Sequence& s) {
+  return s._length;
+}
+template <class T>
+std::size_t count(const std::vector<T>& v) {
+  return v.size();
+}
+template <class Sequence>
+const auto& at(const Sequence& s, std::size_t i) {
+  return s._buffer[i];
+}
+template <class T>
+const T& at(const std::vector<T>& v, std::size_t i) {
+  return v[i];
+}
+
+template <class P>
+void expect_problem(const P& p) {
+  EXPECT_EQ(text(p.campaign), "c-1");
+  EXPECT_EQ(text(p.config_text), "vehicle { stages: 2 }");
+  EXPECT_EQ(text(p.model_version), "model-7");
+  EXPECT_EQ(p.config_hash, 0x1122334455667788u);
+  EXPECT_EQ(text(p.coordinator), "host:42:99");
 }
 
 TEST(WireConvert, ProblemRoundTrip) {
   const ProblemMessage m{.campaign = "c-1", .config_text = "vehicle { stages: 2 }", .model_version = "model-7",
                          .config_hash = 0x1122334455667788u, .coordinator = "host:42:99"};
   const srlv_wire_Problem s = to_wire(m);
-  EXPECT_STREQ(s.campaign, "c-1");
-  EXPECT_STREQ(s.config_text, "vehicle { stages: 2 }");
-  EXPECT_STREQ(s.model_version, "model-7");
-  EXPECT_EQ(s.config_hash, 0x1122334455667788u);
-  EXPECT_STREQ(s.coordinator, "host:42:99");
-
-  const ProblemMessage out = from_wire(*Decoded(s, srlv_wire_Problem_desc));
-  EXPECT_EQ(out.campaign, "c-1");
-  EXPECT_EQ(out.config_text, "vehicle { stages: 2 }");
-  EXPECT_EQ(out.model_version, "model-7");
-  EXPECT_EQ(out.config_hash, 0x1122334455667788u);
-  EXPECT_EQ(out.coordinator, "host:42:99");
+  expect_problem(s);
+  expect_problem(from_wire(*Decoded(s, srlv_wire_Problem_desc)));
 }
 
 TEST(WireConvert, ProblemKeyOnlyOfAnInvalidSample) {
@@ -75,35 +98,41 @@ TEST(WireConvert, ProblemKeyOnlyOfAnInvalidSample) {
   EXPECT_EQ(key.coordinator, "");
 }
 
+// The fields an Assignment and a Result share.
+struct ChunkHeader {
+  std::string campaign, evaluator;
+  std::uint64_t batch = 0;
+  std::uint32_t chunk = 0;
+  std::uint64_t problem_hash = 0, owner = 0;
+};
+
+template <class C>
+void expect_header(const C& c, const ChunkHeader& expected) {
+  EXPECT_EQ(text(c.campaign), expected.campaign);
+  EXPECT_EQ(text(c.evaluator), expected.evaluator);
+  EXPECT_EQ(c.batch, expected.batch);
+  EXPECT_EQ(c.chunk, expected.chunk);
+  EXPECT_EQ(c.problem_hash, expected.problem_hash);
+  EXPECT_EQ(c.owner, expected.owner);
+}
+
+template <class A>
+void expect_assignment(const A& a) {
+  expect_header(a, {"c-2", "host:7", 11, 3, 0xAABBCCDDu, 0x0102030405u});
+  ASSERT_EQ(count(a.candidates), 2u);
+  EXPECT_EQ(at(a.candidates, 0).index, 5u);
+  EXPECT_EQ(values(at(a.candidates, 0).x), (std::vector<double>{0.5, 1.5, 2.5}));
+  EXPECT_EQ(at(a.candidates, 1).index, 9u);
+  EXPECT_EQ(values(at(a.candidates, 1).x), (std::vector<double>{-4.0}));
+}
+
 TEST(WireConvert, AssignmentRoundTrip) {
   const AssignmentMessage m{.campaign = "c-2", .evaluator = "host:7", .batch = 11, .chunk = 3,
                             .candidates = {{.index = 5, .x = {0.5, 1.5, 2.5}}, {.index = 9, .x = {-4.0}}},
                             .problem_hash = 0xAABBCCDDu, .owner = 0x0102030405u};
   const WireAssignment s(m);
-  EXPECT_STREQ(s.sample.campaign, "c-2");
-  EXPECT_STREQ(s.sample.evaluator, "host:7");
-  EXPECT_EQ(s.sample.batch, 11u);
-  EXPECT_EQ(s.sample.chunk, 3u);
-  EXPECT_EQ(s.sample.problem_hash, 0xAABBCCDDu);
-  EXPECT_EQ(s.sample.owner, 0x0102030405u);
-  ASSERT_EQ(s.sample.candidates._length, 2u);
-  EXPECT_EQ(s.sample.candidates._buffer[0].index, 5u);
-  EXPECT_EQ(values(s.sample.candidates._buffer[0].x), (std::vector<double>{0.5, 1.5, 2.5}));
-  EXPECT_EQ(s.sample.candidates._buffer[1].index, 9u);
-  EXPECT_EQ(values(s.sample.candidates._buffer[1].x), (std::vector<double>{-4.0}));
-
-  const AssignmentMessage out = from_wire(*Decoded(s.sample, srlv_wire_Assignment_desc));
-  EXPECT_EQ(out.campaign, "c-2");
-  EXPECT_EQ(out.evaluator, "host:7");
-  EXPECT_EQ(out.batch, 11u);
-  EXPECT_EQ(out.chunk, 3u);
-  EXPECT_EQ(out.problem_hash, 0xAABBCCDDu);
-  EXPECT_EQ(out.owner, 0x0102030405u);
-  ASSERT_EQ(out.candidates.size(), 2u);
-  EXPECT_EQ(out.candidates[0].index, 5u);
-  EXPECT_EQ(out.candidates[0].x, (std::vector<double>{0.5, 1.5, 2.5}));
-  EXPECT_EQ(out.candidates[1].index, 9u);
-  EXPECT_EQ(out.candidates[1].x, (std::vector<double>{-4.0}));
+  expect_assignment(s.sample);
+  expect_assignment(from_wire(*Decoded(s.sample, srlv_wire_Assignment_desc)));
 }
 
 // Two outcomes whose fields all differ from each other's and from the other fields of their type.
@@ -117,52 +146,33 @@ ResultMessage result_message() {
           .problem_hash = 0x5566u, .owner = 0x7788u};
 }
 
-void expect_first_outcome(const srlv_wire_Outcome& o) {
-  EXPECT_EQ(o.index, 2u);
-  EXPECT_EQ(values(o.objectives), (std::vector<double>{10.5, 20.5}));
-  EXPECT_EQ(o.violation, 0.125);
-  EXPECT_EQ(o.fitness_case, 3);
-  EXPECT_EQ(o.price_per_flight, 4321.5);
-  EXPECT_EQ(o.gtow_kg, 98765.25);
-  EXPECT_EQ(o.landing, 2u);
-  EXPECT_EQ(o.seconds, 1.75);
-  EXPECT_STREQ(o.error, "");
+template <class O>
+void expect_outcome(const O& o, const Outcome& expected) {
+  EXPECT_EQ(o.index, expected.index);
+  EXPECT_EQ(values(o.objectives), expected.objectives);
+  EXPECT_EQ(o.violation, expected.violation);
+  EXPECT_EQ(o.fitness_case, expected.fitness_case);
+  EXPECT_EQ(o.price_per_flight, expected.price_per_flight);
+  EXPECT_EQ(o.gtow_kg, expected.gtow_kg);
+  EXPECT_EQ(static_cast<int>(o.landing), static_cast<int>(expected.landing));
+  EXPECT_EQ(o.seconds, expected.seconds);
+  EXPECT_EQ(text(o.error), expected.error);
+}
+
+template <class R>
+void expect_result(const R& r) {
+  expect_header(r, {"c-3", "host:8", 21, 4, 0x5566u, 0x7788u});
+  ASSERT_EQ(count(r.outcomes), 2u);
+  const ResultMessage in = result_message();
+  expect_outcome(at(r.outcomes, 0), in.outcomes[0]);
+  expect_outcome(at(r.outcomes, 1), in.outcomes[1]);
 }
 
 TEST(WireConvert, ResultRoundTrip) {
   const ResultMessage m = result_message();
   const WireResult s(m);
-  EXPECT_STREQ(s.sample.campaign, "c-3");
-  EXPECT_STREQ(s.sample.evaluator, "host:8");
-  EXPECT_EQ(s.sample.batch, 21u);
-  EXPECT_EQ(s.sample.chunk, 4u);
-  EXPECT_EQ(s.sample.problem_hash, 0x5566u);
-  EXPECT_EQ(s.sample.owner, 0x7788u);
-  ASSERT_EQ(s.sample.outcomes._length, 2u);
-  expect_first_outcome(s.sample.outcomes._buffer[0]);
-  EXPECT_EQ(s.sample.outcomes._buffer[1].landing, 1u);
-  EXPECT_STREQ(s.sample.outcomes._buffer[1].error, "no orbit");
-
-  const ResultMessage out = from_wire(*Decoded(s.sample, srlv_wire_Result_desc));
-  EXPECT_EQ(out.campaign, "c-3");
-  EXPECT_EQ(out.evaluator, "host:8");
-  EXPECT_EQ(out.batch, 21u);
-  EXPECT_EQ(out.chunk, 4u);
-  EXPECT_EQ(out.problem_hash, 0x5566u);
-  EXPECT_EQ(out.owner, 0x7788u);
-  ASSERT_EQ(out.outcomes.size(), 2u);
-  for (std::size_t i = 0; i < 2; ++i) {
-    const Outcome &o = out.outcomes[i], &in = m.outcomes[i];
-    EXPECT_EQ(o.index, in.index);
-    EXPECT_EQ(o.objectives, in.objectives);
-    EXPECT_EQ(o.violation, in.violation);
-    EXPECT_EQ(o.fitness_case, in.fitness_case);
-    EXPECT_EQ(o.price_per_flight, in.price_per_flight);
-    EXPECT_EQ(o.gtow_kg, in.gtow_kg);
-    EXPECT_EQ(o.landing, in.landing);
-    EXPECT_EQ(o.seconds, in.seconds);
-    EXPECT_EQ(o.error, in.error);
-  }
+  expect_result(s.sample);
+  expect_result(from_wire(*Decoded(s.sample, srlv_wire_Result_desc)));
 }
 
 TEST(WireConvert, UnknownLandingCodeReadsAsNotFlown) {
@@ -172,63 +182,51 @@ TEST(WireConvert, UnknownLandingCodeReadsAsNotFlown) {
   EXPECT_EQ(from_wire(s.sample).outcomes[0].landing, Landing::not_flown);
 }
 
+template <class S>
+void expect_status(const S& s) {
+  EXPECT_EQ(text(s.evaluator), "host:9");
+  EXPECT_EQ(text(s.host), "node-a");
+  EXPECT_EQ(s.pid, 4242);
+  EXPECT_EQ(s.capacity, 6u);
+  EXPECT_EQ(s.load, 2u);
+  EXPECT_EQ(text(s.model_version), "model-8");
+  EXPECT_EQ(text(s.campaign), "c-4");
+}
+
 TEST(WireConvert, StatusRoundTrip) {
   const StatusMessage m{.evaluator = "host:9", .host = "node-a", .pid = 4242, .capacity = 6, .load = 2,
                         .model_version = "model-8", .campaign = "c-4"};
   const srlv_wire_EvaluatorStatus s = to_wire(m);
-  EXPECT_STREQ(s.evaluator, "host:9");
-  EXPECT_STREQ(s.host, "node-a");
-  EXPECT_EQ(s.pid, 4242);
-  EXPECT_EQ(s.capacity, 6u);
-  EXPECT_EQ(s.load, 2u);
-  EXPECT_STREQ(s.model_version, "model-8");
-  EXPECT_STREQ(s.campaign, "c-4");
+  expect_status(s);
+  expect_status(from_wire(*Decoded(s, srlv_wire_EvaluatorStatus_desc)));
+}
 
-  const StatusMessage out = from_wire(*Decoded(s, srlv_wire_EvaluatorStatus_desc));
-  EXPECT_EQ(out.evaluator, "host:9");
-  EXPECT_EQ(out.host, "node-a");
-  EXPECT_EQ(out.pid, 4242);
-  EXPECT_EQ(out.capacity, 6u);
-  EXPECT_EQ(out.load, 2u);
-  EXPECT_EQ(out.model_version, "model-8");
-  EXPECT_EQ(out.campaign, "c-4");
+template <class P>
+void expect_progress(const P& p) {
+  EXPECT_EQ(text(p.campaign), "c-5");
+  EXPECT_EQ(text(p.state), "running");
+  EXPECT_EQ(p.generation, 31);
+  EXPECT_EQ(p.generations, 80);
+  EXPECT_EQ(p.evaluations, 2480);
+  EXPECT_EQ(p.evaluations_per_s, 55.5);
+  EXPECT_EQ(p.best_fitness, -3.25);
+  EXPECT_EQ(p.best_price_per_flight, 6543.5);
+  EXPECT_TRUE(p.best_reaches_orbit);
+  EXPECT_EQ(p.feasible_fraction, 0.875);
+  EXPECT_EQ(p.live_evaluators, 3u);
+  EXPECT_EQ(values(p.best_design), (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(values(p.island_best_fitness), (std::vector<double>{-3.25, -2.0, -1.5, -1.0}));
 }
 
 TEST(WireConvert, ProgressRoundTrip) {
   const ProgressMessage m{.campaign = "c-5", .state = "running", .generation = 31, .generations = 80,
                           .evaluations = 2480, .evaluations_per_s = 55.5, .best_fitness = -3.25,
                           .best_price_per_flight = 6543.5, .best_reaches_orbit = true, .feasible_fraction = 0.875,
-                          .live_evaluators = 3,
-                          .best_design = {0.1, 0.2, 0.3}, .island_best_fitness = {-3.25, -2.0, -1.5, -1.0}};
+                          .live_evaluators = 3, .best_design = {0.1, 0.2, 0.3},
+                          .island_best_fitness = {-3.25, -2.0, -1.5, -1.0}};
   const srlv_wire_Progress s = to_wire(m);
-  EXPECT_STREQ(s.campaign, "c-5");
-  EXPECT_STREQ(s.state, "running");
-  EXPECT_EQ(s.generation, 31);
-  EXPECT_EQ(s.generations, 80);
-  EXPECT_EQ(s.evaluations, 2480);
-  EXPECT_EQ(s.evaluations_per_s, 55.5);
-  EXPECT_EQ(s.best_fitness, -3.25);
-  EXPECT_EQ(s.best_price_per_flight, 6543.5);
-  EXPECT_TRUE(s.best_reaches_orbit);
-  EXPECT_EQ(s.feasible_fraction, 0.875);
-  EXPECT_EQ(s.live_evaluators, 3u);
-  EXPECT_EQ(values(s.best_design), m.best_design);
-  EXPECT_EQ(values(s.island_best_fitness), m.island_best_fitness);
-
-  const ProgressMessage out = from_wire(*Decoded(s, srlv_wire_Progress_desc));
-  EXPECT_EQ(out.campaign, "c-5");
-  EXPECT_EQ(out.state, "running");
-  EXPECT_EQ(out.generation, 31);
-  EXPECT_EQ(out.generations, 80);
-  EXPECT_EQ(out.evaluations, 2480);
-  EXPECT_EQ(out.evaluations_per_s, 55.5);
-  EXPECT_EQ(out.best_fitness, -3.25);
-  EXPECT_EQ(out.best_price_per_flight, 6543.5);
-  EXPECT_TRUE(out.best_reaches_orbit);
-  EXPECT_EQ(out.feasible_fraction, 0.875);
-  EXPECT_EQ(out.live_evaluators, 3u);
-  EXPECT_EQ(out.best_design, (std::vector<double>{0.1, 0.2, 0.3}));
-  EXPECT_EQ(out.island_best_fitness, (std::vector<double>{-3.25, -2.0, -1.5, -1.0}));
+  expect_progress(s);
+  expect_progress(from_wire(*Decoded(s, srlv_wire_Progress_desc)));
 }
 
 }  // namespace
