@@ -70,9 +70,8 @@ SampleOutcome MonteCarloPlan::evaluate_values(const std::vector<double>& values,
     }
     const auto e = evaluate_design(*doc, cers, true);
     out = {e.built, e.price_per_flight, e.gtow_kg, e.orbit_reached, e.landed};
-  } catch (const config::ConfigError&) {
-    // A drawn value the model refuses (a normal draw beyond a fraction's range): not built.
   } catch (const InputError&) {
+    // A drawn value the model refuses (a normal draw beyond a fraction's range, a ConfigError): not built.
   }
   return out;
 }

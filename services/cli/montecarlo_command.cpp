@@ -192,7 +192,7 @@ void add_montecarlo_command(CLI::App& app) {
   wire::add_security_option(*cmd, o->security_dir)->needs(evaluators);
   cmd->add_flag("--json", o->json, "Print montecarlo.json on stdout as well");
   cmd->callback([o] {
-    wire::use_security_on_domain<InputError>(o->security_dir, o->domain);
+    wire::use_security_on_domain(o->security_dir, o->domain);
     const int status = run_montecarlo(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });

@@ -30,7 +30,7 @@ const std::atomic<bool>& interrupt_on_signals() {
 
 int run_optimize(const OptimizeOptions& o) {
   const auto& stop = interrupt_on_signals();
-  wire::use_security_on_domain<InputError>(o.security_dir, o.domain);  // this process's Bus and its evaluator processes'
+  wire::use_security_on_domain(o.security_dir, o.domain);  // this process's Bus and its evaluator processes'
   coordinator::CampaignOptions c;
   c.config_path = o.config_path;
   c.out_dir = o.resume_dir.empty() ? o.out_dir : o.resume_dir;

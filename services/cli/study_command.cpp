@@ -379,7 +379,7 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress view");
   cmd->add_flag("--dry-run", o->dry_run, "Check the study and every variant's problem, write them, list the variants; run nothing");
   cmd->callback([o, config_path, security_dir] {
-    wire::use_security_on_domain<InputError>(*security_dir, o->domain);  // every Bus of the study and its evaluator processes
+    wire::use_security_on_domain(*security_dir, o->domain);  // every Bus of the study and its evaluator processes
     const int status = run_study(*o, read_study_file(*config_path));
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });

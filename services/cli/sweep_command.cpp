@@ -169,9 +169,11 @@ int run_sweep(const SweepOptions& o) {
   const auto parameters = config::read_cost_parameters(*doc);
   if (design.reuse.mode == ReuseMode::expendable)
     doc->fail({{"reuse"}, {"mode"}}, "is EXPENDABLE: a sweep compares a reusable design (RTLS or DRL) with its expendable twin");
+  // Read before the try: a bad config (a ConfigError, an InputError too) is bad input, not an infeasible design.
+  const auto constants = config::read_model_constants(*doc);
   std::optional<study::Repricer> repricer;
   try {
-    repricer.emplace(design, propellants, config::read_model_constants(*doc));
+    repricer.emplace(design, propellants, constants);
   } catch (const InputError& e) {
     std::cerr << "infeasible design: " << e.what() << '\n';
     return kExitFailure;
@@ -313,7 +315,7 @@ void add_sweep_command(CLI::App& app) {
       ->needs(reoptimize);
   cmd->add_flag("--quiet", o->study.quiet, "--reoptimize: no progress view")->needs(reoptimize);
   cmd->callback([o] {
-    wire::use_security_on_domain<InputError>(o->security_dir, o->study.domain);
+    wire::use_security_on_domain(o->security_dir, o->study.domain);
     const int status = o->reoptimize ? run_reoptimized_sweep(*o) : run_sweep(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });

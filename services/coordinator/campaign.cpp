@@ -341,13 +341,13 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   if (o.resume) {
     checkpoint::Checkpoint c;
     std::ifstream f(out / "checkpoint.pb", std::ios::binary);
-    if (!f || !c.ParseFromIstream(&f)) throw config::ConfigError((out / "checkpoint.pb").string(), 0, "--resume", "no readable checkpoint");
+    if (!f || !c.ParseFromIstream(&f)) throw InputError((out / "checkpoint.pb").string() + ":0: --resume: no readable checkpoint");
     if (c.config_hash() != config_hash || c.seed() != settings.island.seed)
-      throw config::ConfigError(o.config_path, 0, "--resume", "the checkpoint is of another config or seed");
+      throw InputError(o.config_path + ":0: --resume: the checkpoint is of another config or seed");
     try {
       archipelago.restore(state_of(c));
     } catch (const std::invalid_argument& e) {
-      throw config::ConfigError(o.config_path, 0, "--resume", e.what());
+      throw InputError(o.config_path + ":0: --resume: " + e.what());
     }
     check_resume_prefix(out / "generations.csv", c.generations_csv_bytes(),
                         1 + static_cast<std::uint64_t>(c.generation()) * static_cast<std::uint64_t>(settings.islands * settings.island.population));

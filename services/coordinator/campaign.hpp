@@ -103,7 +103,8 @@ std::string sibling_executable(const std::string& name);
 
 class Campaign {
  public:
-  // Reads and checks the problem to its end (bad input throws config::ConfigError): nothing runs yet.
+  // Reads and checks the problem to its end (bad input throws InputError; config::ConfigError for the
+  // config): nothing runs yet.
   explicit Campaign(CampaignOptions options);
   ~Campaign();
   Campaign(const Campaign&) = delete;

@@ -38,7 +38,7 @@ void DdsCampaignEvaluator::check_ownership(bool claiming) {
   bus_.take_problems([&](wire::ProblemMessage&& p) {
     if (!p.alive || p.campaign != campaign_ || p.coordinator == bus_.coordinator_id()) return;
     if (claiming)
-      throw config::ConfigError("--campaign", 0, "--campaign",
+      throw InputError("--campaign:0: --campaign: " +
                                 fmt::format("campaign {} is owned by a live coordinator ({}): choose another id, or stop that one", campaign_,
                                             p.coordinator));
     if (++foreign_problems_ <= 5)

@@ -61,7 +61,7 @@ inline constexpr std::uint32_t kMaxEvaluatorCapacity = 256;
 //
 // Campaign ids: an id given by the user is claimed: the first batch returns only once the
 // DdsCampaignEvaluator is 1.5 s old, watching meanwhile for a live Problem of the same campaign from
-// another coordinator: then it throws config::ConfigError (exit 2) instead of mixing two campaigns.
+// another coordinator: then it throws InputError (exit 2) instead of mixing two campaigns.
 // A generated id carries a random nonce and is not claimed. Results also carry the owner nonce of the Assignment.
 //
 // Circuit breaker: an evaluator that misses a deadline is tripped: every chunk it holds goes
@@ -92,7 +92,7 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
   };
   void update_evaluators();
   std::uint64_t problem_hash() const;
-  // Problems of this campaign from another coordinator: a ConfigError when claiming (the first
+  // Problems of this campaign from another coordinator: an InputError when claiming (the first
   // batch), a warning afterwards.
   void check_ownership(bool claiming);
   wire::Bus& bus_;

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "srlv/config/document.hpp"
+#include "srlv/core/error.hpp"
 
 namespace srlv::coordinator {
 namespace fs = std::filesystem;
@@ -79,7 +79,7 @@ void sync_file(const fs::path& path) {
 }
 
 void check_resume_prefix(const fs::path& path, std::uint64_t bytes, std::uint64_t lines) {
-  const auto refuse = [&](const std::string& why) { throw config::ConfigError(path.string(), 0, "--resume", why); };
+  const auto refuse = [&](const std::string& why) { throw InputError(path.string() + ":0: --resume: " + why); };
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) refuse(fmt::format("cannot read it ({}): the folder does not match its checkpoint", std::strerror(errno)));
   if (!S_ISREG(st.st_mode)) refuse("not a regular file");
@@ -113,7 +113,7 @@ void check_resume_prefix(const fs::path& path, std::uint64_t bytes, std::uint64_
 ResultJournal::ResultJournal(const fs::path& dir, bool resume, long checkpointed_generation) : path_(dir / "results.journal") {
   std::uint64_t keep = 0;  // bytes of the records of generations 1..checkpointed_generation
   if (resume) {
-    const auto refuse = [&](const std::string& why) { throw config::ConfigError(path_.string(), 0, "--resume", why); };
+    const auto refuse = [&](const std::string& why) { throw InputError(path_.string() + ":0: --resume: " + why); };
     std::string bytes;
     {
       const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);

@@ -23,7 +23,7 @@ void sync_file(const std::filesystem::path& path);
 
 // --resume: `path` must exist, hold at least `bytes` bytes, and its first `bytes` bytes must be
 // exactly `lines` whole lines (the header and a row per member of every checkpointed generation).
-// Throws config::ConfigError(path, 0, "--resume", ...) otherwise (exit 2): a crafted byte count
+// Throws InputError("path:0: --resume: ...") otherwise (exit 2): a crafted byte count
 // never resizes the file.
 void check_resume_prefix(const std::filesystem::path& path, std::uint64_t bytes, std::uint64_t lines);
 

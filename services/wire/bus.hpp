@@ -109,7 +109,7 @@ enum class Role { coordinator, evaluator, monitor };  // a monitor watches every
 // DDS Security (deploy/security/make-security.sh): every Bus this process creates from now on
 // authenticates with the identity of its role in `dir` (ca.pem, <role>.pem, <role>_key.pem,
 // governance.p7s, permissions.p7s): its domain is created with CYCLONEDDS_URI plus a Security block.
-// Throws std::invalid_argument when a file is missing. security_dir() is "" until then; evaluator
+// Throws InputError when a file is missing. security_dir() is "" until then; evaluator
 // processes started by a campaign get it as their --security.
 void use_security(const std::string& dir);
 const std::string& security_dir();

@@ -8,10 +8,10 @@
 
 #include <iostream>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "bus.hpp"
+#include "srlv/core/error.hpp"
 
 namespace srlv::wire {
 
@@ -35,20 +35,15 @@ inline CLI::Option* add_security_option(CLI::App& app, std::string& security_dir
 }
 
 // Turns DDS Security on for every Bus this process creates on `domain`, and for the evaluator
-// processes it starts (nothing when `security_dir` is empty). Bad input is thrown as BadInput (srlv's
-// commands: srlv::InputError, exit 2): a file of the folder missing, or a domain that Cyclone DDS
-// cannot secure.
-template <class BadInput = std::invalid_argument>
-void use_security_on_domain(const std::string& security_dir, int domain) {
+// processes it starts (nothing when `security_dir` is empty). Bad input (exit status 2) is an
+// InputError: a file of the folder missing, or a domain that Cyclone DDS cannot secure.
+inline void use_security_on_domain(const std::string& security_dir, int domain) {
   if (security_dir.empty()) return;
   if (domain > kMaxSecuredDomain)
-    throw BadInput("--domain " + std::to_string(domain) + " with --security: Cyclone DDS secures domains 0 to " + std::to_string(kMaxSecuredDomain) +
-                   " only (its governance parser refuses a larger id); choose one of those");
-  try {
-    use_security(security_dir);
-  } catch (const std::invalid_argument& e) {
-    throw BadInput(e.what());
-  }
+    throw InputError("--domain " + std::to_string(domain) + " with --security: Cyclone DDS secures domains 0 to " +
+                     std::to_string(kMaxSecuredDomain) +
+                     " only (its governance parser refuses a larger id); choose one of those");
+  use_security(security_dir);
 }
 
 // Parses; on success applies the security folder (on the --domain given, if the app has one) and
@@ -60,7 +55,7 @@ inline std::optional<int> parse_service_arguments(CLI::App& app, int argc, char*
     use_security_on_domain(security_dir, domain && domain->count() > 0 ? domain->as<int>() : 0);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     std::cerr << name << ": " << e.what() << '\n';
     return 2;
   }

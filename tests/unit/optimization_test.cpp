@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
+#include "srlv/core/error.hpp"
 #include "srlv/optimization/archipelago.hpp"
 #include "srlv/optimization/harmony_search.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
@@ -149,11 +152,30 @@ TEST(Determinism, ARestoredArchipelagoContinuesBitForBit) {
   EXPECT_EQ(resumed.evaluations(), whole.evaluations());
 }
 
+// The message of the InputError that `make` throws ("" if it throws none).
+template <class Make>
+std::string input_error_of(Make make) {
+  try {
+    make();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Bad settings are bad input (exit status 2 at a command), and the message names the offending values.
 TEST(Algorithms, RefuseBadSettings) {
-  EXPECT_THROW(DifferentialEvolution(box(2, 0, 1), {.population = 3}), std::invalid_argument);
-  EXPECT_THROW(DifferentialEvolution(box(2, 0, 1), {.F = 3.0}), std::invalid_argument);
-  EXPECT_THROW(DifferentialEvolution({{1.0}, {0.0}}, {}), std::invalid_argument);
-  EXPECT_THROW(HarmonySearch(box(2, 0, 1), {.memory_size = 1}), std::invalid_argument);
+  EXPECT_EQ(input_error_of([] { DifferentialEvolution(box(2, 0, 1), {.population = 3}); }),
+            "differential evolution needs a population of at least 5, not 3");
+  EXPECT_EQ(input_error_of([] { DifferentialEvolution(box(2, 0, 1), {.F = 3.0, .CR = 0.5}); }),
+            "differential evolution: F must be in (0, 2] and CR in [0, 1], not F 3 and CR 0.5");
+  EXPECT_EQ(input_error_of([] { DifferentialEvolution({{1.0}, {0.0}}, {}); }),
+            "differential evolution: lower bound 0 (1) is above the upper (0)");
+  EXPECT_EQ(input_error_of([] { HarmonySearch(box(2, 0, 1), {.memory_size = 1}); }),
+            "harmony search needs a memory of at least 2, not 1");
+  EXPECT_EQ(input_error_of([] { Archipelago(box(2, 0, 1), {.islands = 0}); }),
+            "an archipelago needs at least one island, not 0");
+  // A batch of the wrong size is a bug of the caller, not bad input.
   DifferentialEvolution de(box(2, 0, 1), {});
   de.ask();
   const std::vector<Fitness> too_few(3);

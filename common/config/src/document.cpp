@@ -121,7 +121,7 @@ std::string read_config_file(const std::string& path, std::size_t max_bytes) {
 }
 
 ConfigError::ConfigError(const std::string& file, int line, const std::string& field, const std::string& message)
-    : std::runtime_error(fmt::format("{}:{}: {}: {}", file, line, field.empty() ? "config" : field, message)),
+    : InputError(fmt::format("{}:{}: {}: {}", file, line, field.empty() ? "config" : field, message)),
       file_(file),
       line_(line),
       field_(field) {}

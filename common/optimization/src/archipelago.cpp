@@ -1,11 +1,16 @@
 #include "srlv/optimization/archipelago.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
+
+#include "srlv/core/error.hpp"
 
 namespace srlv::optim {
 
 Archipelago::Archipelago(const Bounds& bounds, ArchipelagoSettings settings) : settings_(settings) {
-  if (settings_.islands < 1) throw std::invalid_argument("an archipelago needs at least one island");
+  if (settings_.islands < 1)
+    throw InputError(fmt::format("an archipelago needs at least one island, not {}", settings_.islands));
   for (int k = 0; k < settings_.islands; ++k) {
     DeSettings s = settings_.island;
     s.seed = settings_.island.seed + static_cast<std::uint64_t>(k);

@@ -1,21 +1,30 @@
 #include "srlv/optimization/differential_evolution.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <string>
+
+#include "srlv/core/error.hpp"
 
 namespace srlv::optim {
 
 DifferentialEvolution::DifferentialEvolution(Bounds bounds, DeSettings settings)
     : bounds_(std::move(bounds)), settings_(settings), random_(settings.seed) {
   if (bounds_.size() == 0 || bounds_.lower.size() != bounds_.upper.size())
-    throw std::invalid_argument("differential evolution: the bounds are empty or of different sizes");
+    throw InputError(fmt::format("differential evolution: the bounds are empty or of different sizes "
+                                 "({} lower, {} upper)",
+                                 bounds_.lower.size(), bounds_.upper.size()));
   for (std::size_t i = 0; i < bounds_.size(); ++i)
     if (!(bounds_.lower[i] <= bounds_.upper[i]))
-      throw std::invalid_argument("differential evolution: lower bound " + std::to_string(i) + " is above the upper");
-  if (settings_.population < 5) throw std::invalid_argument("differential evolution needs a population of at least 5, not " +
-                                                            std::to_string(settings_.population));
+      throw InputError(fmt::format("differential evolution: lower bound {} ({}) is above the upper ({})", i,
+                                   bounds_.lower[i], bounds_.upper[i]));
+  if (settings_.population < 5)
+    throw InputError(fmt::format("differential evolution needs a population of at least 5, not {}",
+                                 settings_.population));
   if (!(settings_.F > 0 && settings_.F <= 2) || !(settings_.CR >= 0 && settings_.CR <= 1))
-    throw std::invalid_argument("differential evolution: F must be in (0, 2] and CR in [0, 1]");
+    throw InputError(fmt::format("differential evolution: F must be in (0, 2] and CR in [0, 1], not F {} and CR {}",
+                                 settings_.F, settings_.CR));
   F_.assign(settings_.population, settings_.F);
   CR_.assign(settings_.population, settings_.CR);
 }

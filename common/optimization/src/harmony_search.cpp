@@ -1,11 +1,14 @@
 #include "srlv/optimization/harmony_search.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <stdexcept>
 #include <string>
+
+#include "srlv/core/error.hpp"
 
 namespace srlv::optim {
 namespace {
@@ -60,11 +63,17 @@ std::vector<int> pareto_ranks(const std::vector<Member>& m) {
 }
 
 HarmonySearch::HarmonySearch(Bounds bounds, IhsSettings settings) : bounds_(std::move(bounds)), settings_(settings), random_(settings.seed) {
-  if (bounds_.size() == 0 || bounds_.lower.size() != bounds_.upper.size()) throw std::invalid_argument("harmony search: bad bounds");
-  if (settings_.memory_size < 2) throw std::invalid_argument("harmony search needs a memory of at least 2");
-  if (settings_.batch < 1) throw std::invalid_argument("harmony search needs a batch of at least 1");
-  if (!(settings_.hmcr >= 0 && settings_.hmcr <= 1) || !(settings_.par_min <= settings_.par_max) || !(settings_.bw_min > 0 && settings_.bw_min <= settings_.bw_max))
-    throw std::invalid_argument("harmony search: HMCR in [0, 1], par_min <= par_max, 0 < bw_min <= bw_max");
+  const auto& s = settings_;
+  if (bounds_.size() == 0 || bounds_.lower.size() != bounds_.upper.size())
+    throw InputError(fmt::format("harmony search: bad bounds ({} lower, {} upper)", bounds_.lower.size(),
+                                 bounds_.upper.size()));
+  if (s.memory_size < 2)
+    throw InputError(fmt::format("harmony search needs a memory of at least 2, not {}", s.memory_size));
+  if (s.batch < 1) throw InputError(fmt::format("harmony search needs a batch of at least 1, not {}", s.batch));
+  if (!(s.hmcr >= 0 && s.hmcr <= 1) || !(s.par_min <= s.par_max) || !(s.bw_min > 0 && s.bw_min <= s.bw_max))
+    throw InputError(fmt::format("harmony search: HMCR in [0, 1], par_min <= par_max, 0 < bw_min <= bw_max, "
+                                 "not HMCR {}, par {} to {}, bw {} to {}",
+                                 s.hmcr, s.par_min, s.par_max, s.bw_min, s.bw_max));
 }
 
 std::vector<Vector> HarmonySearch::ask() {

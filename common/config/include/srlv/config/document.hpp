@@ -7,17 +7,18 @@
 
 #include <cstddef>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "srlv/config.pb.h"
+#include "srlv/core/error.hpp"
 
 namespace srlv::config {
 
-// A bad config: the command prints what() and exits with status 2.
-class ConfigError : public std::runtime_error {
+// A bad config: bad input that names the file, the line and the field ("file:line: field: message");
+// the command prints what() and exits with status 2.
+class ConfigError : public InputError {
  public:
   ConfigError(const std::string& file, int line, const std::string& field, const std::string& message);
   const std::string& file() const { return file_; }

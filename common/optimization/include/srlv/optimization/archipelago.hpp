@@ -22,7 +22,7 @@ struct ArchipelagoSettings {
 
 class Archipelago final : public Algorithm {
  public:
-  Archipelago(const Bounds& bounds, ArchipelagoSettings settings);
+  Archipelago(const Bounds& bounds, ArchipelagoSettings settings);  // throws InputError (bad settings)
   std::vector<Vector> ask() override;
   void tell(std::span<const Fitness> fitness) override;
   long generation() const override { return generation_; }

@@ -33,7 +33,7 @@ struct DeState {
 
 class DifferentialEvolution final : public Algorithm {
  public:
-  DifferentialEvolution(Bounds bounds, DeSettings settings);  // throws std::invalid_argument
+  DifferentialEvolution(Bounds bounds, DeSettings settings);  // throws InputError (bad settings), naming the values
   std::vector<Vector> ask() override;
   void tell(std::span<const Fitness> fitness) override;
   long generation() const override { return generation_; }

@@ -26,7 +26,7 @@ struct IhsSettings {
 
 class HarmonySearch final : public Algorithm {
  public:
-  HarmonySearch(Bounds bounds, IhsSettings settings);  // throws std::invalid_argument
+  HarmonySearch(Bounds bounds, IhsSettings settings);  // throws InputError (bad settings), naming the values
   std::vector<Vector> ask() override;
   void tell(std::span<const Fitness> fitness) override;
   long generation() const override { return steps_; }
