@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "exit_status.hpp"
+
 namespace srlv::cli {
 
 void add_vehicle_command(CLI::App& app);
@@ -29,9 +31,9 @@ struct ConfigCommandOptions {
 CLI::App* add_config_command(CLI::App& app, const std::string& name, const std::string& description,
                              int (*run)(const ConfigCommandOptions&), std::shared_ptr<ConfigCommandOptions> options);
 
-// Exit statuses of the contract (DESIGN.md).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitBadInput = 2;
+// Exit statuses of the contract (DESIGN.md), the same for every executable.
+using wire::kExitBadInput;
+using wire::kExitFailure;
+using wire::kExitOk;
 
 }  // namespace srlv::cli

@@ -4,11 +4,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "srlv/config/document.hpp"
-#include "srlv/core/error.hpp"
+#include "exit_status.hpp"
 #include "version.hpp"
-
-
 
 int main(int argc, char** argv) {
   CLI::App app{"srlv: design, price and optimise small reusable launch vehicles"};
@@ -34,22 +31,17 @@ int main(int argc, char** argv) {
     std::cerr << "error: unknown command '" << argv[1] << "' (srlv --help lists the commands)\n";
     return srlv::cli::kExitBadInput;
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::RuntimeError& e) {  // a command's own exit status
-    return e.get_exit_code();
-  } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : srlv::cli::kExitBadInput;
-  } catch (const srlv::config::ConfigError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return srlv::cli::kExitBadInput;
-  } catch (const srlv::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return srlv::cli::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << '\n';
-    return srlv::cli::kExitFailure;
-  }
-  return 0;
+  return srlv::wire::run_main(
+      [&] {
+        try {
+          app.parse(argc, argv);
+        } catch (const CLI::RuntimeError& e) {  // a command's own exit status
+          return e.get_exit_code();
+        } catch (const CLI::ParseError& e) {
+          const int status = app.exit(e);
+          return status == 0 ? 0 : srlv::cli::kExitBadInput;
+        }
+        return srlv::cli::kExitOk;
+      },
+      {.bad_input = "error", .internal = "internal error"});
 }

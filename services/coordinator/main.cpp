@@ -8,10 +8,9 @@
 #include <iostream>
 
 #include "bus.hpp"
-#include "service_arguments.hpp"
 #include "campaign.hpp"
-#include "srlv/config/document.hpp"
-#include "srlv/core/error.hpp"
+#include "exit_status.hpp"
+#include "service_arguments.hpp"
 
 namespace {
 
@@ -43,25 +42,18 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  try {
-    srlv::coordinator::Campaign campaign(std::move(o));
-    srlv::coordinator::TerminalProgress terminal(std::cerr);
-    const auto result = campaign.run(
-        [&](const srlv::coordinator::ProgressEvent& e) {
-          if (!quiet || e.kind == srlv::coordinator::ProgressEvent::Kind::interrupted) terminal(e);
-        },
-        &interrupted);
-    terminal.close();
-    std::cout << result.summary;
-    return 0;
-  } catch (const srlv::config::ConfigError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const srlv::InputError& e) {  // bad input that is not a config line (--out a file)
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "srlv-coordinator: " << e.what() << '\n';
-    return 1;
-  }
+  return srlv::wire::run_main(
+      [&] {
+        srlv::coordinator::Campaign campaign(std::move(o));
+        srlv::coordinator::TerminalProgress terminal(std::cerr);
+        const auto result = campaign.run(
+            [&](const srlv::coordinator::ProgressEvent& e) {
+              if (!quiet || e.kind == srlv::coordinator::ProgressEvent::Kind::interrupted) terminal(e);
+            },
+            &interrupted);
+        terminal.close();
+        std::cout << result.summary;
+        return srlv::wire::kExitOk;
+      },
+      {.bad_input = "error", .internal = "srlv-coordinator"});  // bad input: a config line, or an option (--out a file)
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "bus.hpp"
+#include "exit_status.hpp"
 #include "service_arguments.hpp"
 #include "montecarlo.hpp"
 #include "srlv/config/document.hpp"
@@ -328,10 +329,5 @@ int main(int argc, char** argv) {
   if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-evaluator")) return *status;
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
-  try {
-    return serve(o);
-  } catch (const std::exception& e) {
-    std::cerr << "srlv-evaluator: " << e.what() << '\n';
-    return 1;
-  }
+  return srlv::wire::run_main([&] { return serve(o); }, {.bad_input = "srlv-evaluator", .internal = "srlv-evaluator"});
 }

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "bus.hpp"
+#include "exit_status.hpp"
 #include "service_arguments.hpp"
 
 namespace {
@@ -71,46 +72,52 @@ std::string snapshot_text(const View& v) {
   return out;
 }
 
+struct Options {
+  int domain = 0;
+  bool once = false;  // one snapshot, not the live view
+  bool json = false;  // the snapshot as JSON
+  double interval_s = 1.0;
+};
+
+// The live view until SIGINT or SIGTERM, or one snapshot.
+int watch(const Options& o) {
+  srlv::wire::Bus bus(o.domain, "", srlv::wire::Role::monitor);
+  View view;
+  if (o.once) {
+    // Discovery and the durable topics' history take a moment to arrive.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2500);
+    while (std::chrono::steady_clock::now() < until) {
+      bus.wait(100);
+      gather(bus, view);
+    }
+    std::cout << (o.json ? snapshot_json(view).dump(2) + "\n" : snapshot_text(view));
+    return 0;
+  }
+  while (!stop_requested) {
+    const auto refresh = std::chrono::milliseconds(static_cast<int>(o.interval_s * 1000));
+    const auto until = std::chrono::steady_clock::now() + refresh;
+    while (std::chrono::steady_clock::now() < until && !stop_requested) {
+      bus.wait(100);
+      gather(bus, view);
+    }
+    std::cout << "\x1b[2J\x1b[H" << snapshot_text(view) << std::flush;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"srlv-monitor: watches the campaigns and evaluators of a DDS domain"};
-  int domain = 0;
-  bool once = false, json = false;
-  double interval_s = 1.0;
-  srlv::wire::add_domain_option(app, domain);
-  app.add_flag("--once", once, "Print one snapshot and exit");
-  app.add_flag("--json", json, "With --once: the snapshot as JSON");
-  app.add_option("--interval", interval_s, "Seconds between refreshes (0.1 to 3600)")->check(CLI::Range(0.1, 3600.0));
+  Options o;
+  srlv::wire::add_domain_option(app, o.domain);
+  app.add_flag("--once", o.once, "Print one snapshot and exit");
+  app.add_flag("--json", o.json, "With --once: the snapshot as JSON");
+  app.add_option("--interval", o.interval_s, "Seconds between refreshes (0.1 to 3600)")->check(CLI::Range(0.1, 3600.0));
   std::string security;
   srlv::wire::add_security_option(app, security);
   if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-monitor")) return *status;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  try {
-    srlv::wire::Bus bus(domain, "", srlv::wire::Role::monitor);
-    View view;
-    if (once) {
-      // Discovery and the durable topics' history take a moment to arrive.
-      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2500);
-      while (std::chrono::steady_clock::now() < until) {
-        bus.wait(100);
-        gather(bus, view);
-      }
-      std::cout << (json ? snapshot_json(view).dump(2) + "\n" : snapshot_text(view));
-      return 0;
-    }
-    while (!stop_requested) {
-      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<int>(interval_s * 1000));
-      while (std::chrono::steady_clock::now() < until && !stop_requested) {
-        bus.wait(100);
-        gather(bus, view);
-      }
-      std::cout << "\x1b[2J\x1b[H" << snapshot_text(view) << std::flush;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "srlv-monitor: " << e.what() << '\n';
-    return 1;
-  }
+  return srlv::wire::run_main([&] { return watch(o); }, {.bad_input = "srlv-monitor", .internal = "srlv-monitor"});
 }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bus.hpp"
+#include "exit_status.hpp"
 #include "srlv/core/error.hpp"
 
 namespace srlv::wire {
@@ -54,10 +55,10 @@ inline std::optional<int> parse_service_arguments(CLI::App& app, int argc, char*
     const CLI::Option* domain = app.get_option_no_throw("--domain");
     use_security_on_domain(security_dir, domain && domain->count() > 0 ? domain->as<int>() : 0);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments are bad input
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;  // bad arguments are bad input
   } catch (const InputError& e) {
     std::cerr << name << ": " << e.what() << '\n';
-    return 2;
+    return kExitBadInput;
   }
   return std::nullopt;
 }
