@@ -9,6 +9,7 @@ packages=(
   libprotobuf-dev protobuf-compiler
   libspdlog-dev libfmt-dev
   libcli11-dev nlohmann-json3-dev
+  libssl-dev  # libcrypto: SHA-256 of a campaign's config
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   gnuplot-nox python3
   chromium  # the browser test of srlv report (headless)

@@ -139,3 +139,5 @@ set_tests_properties(regression_goldens PROPERTIES LABELS regression TIMEOUT 300
 
 # The exit status of an exception escaping a main, the same for every executable (services/wire/exit_status.hpp).
 srlv_add_test(unit_exit_status SOURCES unit/wire/exit_status_test.cpp DEPENDS srlv_wire srlv_config LABELS unit)
+# The campaign identity: SHA-256 of the config text (services/wire/config_identity.hpp).
+srlv_add_test(unit_config_identity SOURCES unit/wire/config_identity_test.cpp DEPENDS srlv_wire LABELS unit)

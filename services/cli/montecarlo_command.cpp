@@ -30,6 +30,7 @@
 #include "srlv/config/read_cost.hpp"
 #include "campaign.hpp"
 #include "campaign_evaluators.hpp"
+#include "config_identity.hpp"
 #include "service_arguments.hpp"
 #include "srlv/core/error.hpp"
 #include "version.hpp"
@@ -94,7 +95,7 @@ void evaluate_on_pool(const MonteCarloPlan& plan, const config::Document& doc, c
   published.mutable_sensitivity()->set_sample_vector(true);
   std::string text;
   google::protobuf::TextFormat::PrintToString(published, &text);
-  const std::uint64_t hash = std::hash<std::string>{}(text);
+  const std::uint64_t hash = wire::config_identity(text);
   std::random_device entropy;
   const std::string campaign = fmt::format("montecarlo-{}-{:08x}", getpid(), entropy());
   coordinator::use_loopback_dds_unless_configured();

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "bus.hpp"
+#include "config_identity.hpp"
 #include "durable_file.hpp"
 #include "campaign_evaluators.hpp"
 #include "evaluation.hpp"
@@ -57,10 +58,11 @@ optim::Member member_of(const checkpoint::Member& m) {
   return {{m.x().begin(), m.x().end()}, {{m.objectives().begin(), m.objectives().end()}, m.violation()}};
 }
 
-void write_checkpoint(const fs::path& dir, const optim::Archipelago& a, std::uint64_t hash, std::uint64_t seed, std::uint64_t csv_bytes,
-                      double elapsed_s) {
+void write_checkpoint(const fs::path& dir, const optim::Archipelago& a, std::string_view config_text,
+                      std::uint64_t seed, std::uint64_t csv_bytes, double elapsed_s) {
   checkpoint::Checkpoint c;
-  c.set_config_hash(hash);
+  c.set_config_hash(wire::config_identity(config_text));
+  c.set_config_sha256(wire::config_sha256(config_text));
   c.set_seed(seed);
   const auto state = a.state();
   c.set_generation(state.generation);
@@ -254,7 +256,7 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
   s.o = std::move(options);
   const auto& o = s.o;
   s.config_text = config::read_config_file(o.config_path);  // read once: parsed and hashed (the campaign's identity)
-  s.config_hash = std::hash<std::string>{}(s.config_text);
+  s.config_hash = wire::config_identity(s.config_text);
   s.doc = config::Document::parse(s.config_text, o.config_path);
   const auto& doc = s.doc;
   s.settings = archipelago_settings(*doc, o);
@@ -342,7 +344,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
     checkpoint::Checkpoint c;
     std::ifstream f(out / "checkpoint.pb", std::ios::binary);
     if (!f || !c.ParseFromIstream(&f)) throw InputError((out / "checkpoint.pb").string() + ":0: --resume: no readable checkpoint");
-    if (c.config_hash() != config_hash || c.seed() != settings.island.seed)
+    if (!wire::same_config(c.config_hash(), c.config_sha256(), config_text) || c.seed() != settings.island.seed)
       throw InputError(o.config_path + ":0: --resume: the checkpoint is of another config or seed");
     try {
       archipelago.restore(state_of(c));
@@ -399,7 +401,7 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
     if (!generations) throw std::runtime_error(fmt::format("cannot write {}: {}", (out / "generations.csv").string(), std::strerror(errno)));
     sync_file(out / "generations.csv");
     journal.append(record);
-    write_checkpoint(out, archipelago, config_hash, settings.island.seed, static_cast<std::uint64_t>(generations.tellp()),
+    write_checkpoint(out, archipelago, config_text, settings.island.seed, static_cast<std::uint64_t>(generations.tellp()),
                      std::chrono::duration<double>(Clock::now() - started).count());
     const auto best = archipelago.best().front();
     if (best.x != best_x) {  // re-evaluated only when the best changes: the coordinator's CPU is the evaluators'
