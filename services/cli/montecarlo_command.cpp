@@ -30,6 +30,7 @@
 #include "srlv/config/read_cost.hpp"
 #include "campaign.hpp"
 #include "campaign_evaluators.hpp"
+#include "config_identity.hpp"
 #include "service_arguments.hpp"
 #include "srlv/core/error.hpp"
 #include "version.hpp"
@@ -107,7 +108,7 @@ void evaluate_on_pool(const uncertainty::MonteCarloPlan& plan, const config::Doc
   published.mutable_sensitivity()->set_sample_vector(true);
   std::string text;
   google::protobuf::TextFormat::PrintToString(published, &text);
-  const std::uint64_t hash = std::hash<std::string>{}(text);
+  const std::uint64_t hash = wire::config_identity(text);
   std::random_device entropy;
   const std::string campaign = fmt::format("montecarlo-{}-{:08x}", getpid(), entropy());
   coordinator::use_loopback_dds_unless_configured();
@@ -205,7 +206,7 @@ void add_montecarlo_command(CLI::App& app) {
   wire::add_security_option(*cmd, o->security_dir)->needs(evaluators);
   cmd->add_flag("--json", o->json, "Print montecarlo.json on stdout as well");
   cmd->callback([o] {
-    wire::use_security_on_domain<InputError>(o->security_dir, o->domain);
+    wire::use_security_on_domain(o->security_dir, o->domain);
     const int status = run_montecarlo(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });

@@ -313,7 +313,7 @@ void add_sweep_command(CLI::App& app) {
       ->needs(reoptimize);
   cmd->add_flag("--quiet", o->study.quiet, "--reoptimize: no progress view")->needs(reoptimize);
   cmd->callback([o] {
-    wire::use_security_on_domain<InputError>(o->security_dir, o->study.domain);
+    wire::use_security_on_domain(o->security_dir, o->study.domain);
     const int status = o->reoptimize ? run_reoptimized_sweep(*o) : run_sweep(*o);
     if (status != kExitOk) throw CLI::RuntimeError(status);
   });
