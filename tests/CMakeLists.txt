@@ -136,3 +136,6 @@ add_test(NAME regression_goldens
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden ${CMAKE_CURRENT_BINARY_DIR}/regression)
 set_tests_properties(regression_goldens PROPERTIES LABELS regression TIMEOUT 300)
+
+# The coordinator's dispatch rules without DDS.
+srlv_add_test(unit_coordinator SOURCES unit/coordinator/chunk_size_test.cpp DEPENDS srlv_coordinator LABELS unit)

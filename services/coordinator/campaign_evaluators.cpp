@@ -8,6 +8,7 @@
 #include <deque>
 #include <stdexcept>
 
+#include "chunk_size.hpp"
 #include "srlv/config/document.hpp"
 
 namespace srlv::coordinator {
@@ -46,15 +47,6 @@ namespace {
 constexpr std::uint64_t kProbeEvery = 4;                        // batches between probes of a tripped evaluator
 constexpr auto kMatchWait = std::chrono::milliseconds(2000);    // how long a new evaluator's reader may take to match
 constexpr auto kClaimWindow = std::chrono::milliseconds(1500);  // how long another owner's Problem may take to arrive
-// Chunks: several candidates per sample, so that the cost of a sample (tens of microseconds each
-// way on loopback, notes/dds.md) stays small against the work it carries; and, while plenty waits,
-// a second chunk in flight per evaluator thread, so that a thread that finishes finds its next chunk
-// waiting instead of a round trip (none at a batch's tail, where it would wait behind the first
-// while another evaluator idles).
-constexpr std::uint32_t kChunksPerThread = 2;
-constexpr double kChunkWork_s = 0.01;           // a chunk carries this much work, by the evaluations' mean time
-constexpr double kLeastChunkWork_s = 0.0002;    // and at least this much at the end of a batch
-constexpr std::size_t kMaxChunk = 512;          // candidates per chunk at most
 constexpr std::size_t kMaxEvaluators = 1024;    // evaluator ids followed at once (a flood of statuses is not)
 constexpr std::size_t kMaxIdsPerParticipant = 4; // evaluator ids one participant may announce (srlv-evaluator: one per campaign)
 }  // namespace
@@ -151,22 +143,10 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   };
   // When every live evaluator is tripped, they all get work again (by capacity).
   const auto threads_of = [&](const Peer& p, bool healthy_exist) { return healthy_exist ? p.weight : p.capacity; };
-  // As many candidates as kChunkWork_s of work, by the evaluations' mean time so far: one per chunk
-  // for evaluations of milliseconds (the work spreads over every thread), many for short ones (a
-  // batch of microsecond evaluations is not worth a round trip to each of many evaluators). Guided
-  // towards the end of a batch: no larger than a share of what waits, so the evaluators finish
-  // together, though never below kLeastChunkWork_s of work.
   const auto total_threads = [&](bool healthy_exist) {
     std::size_t threads = 0;
     for (const auto& [id, p] : live_) threads += threads_of(p, healthy_exist);
     return std::max<std::size_t>(1, threads);
-  };
-  const auto chunk_size = [&](std::size_t threads) {
-    if (mean_evaluation_s_ <= 0) return std::size_t{1};
-    const double by_time = std::ceil(kChunkWork_s / mean_evaluation_s_);
-    const double least = std::ceil(kLeastChunkWork_s / mean_evaluation_s_);
-    const double share = std::ceil(static_cast<double>(queue.size()) / static_cast<double>(kChunksPerThread * threads));
-    return static_cast<std::size_t>(std::clamp(std::min(by_time, std::max(share, least)), 1.0, static_cast<double>(kMaxChunk)));
   };
   const auto send = [&](const std::string& id, Peer& p, std::vector<std::uint32_t> indices, bool probe) {
     std::sort(indices.begin(), indices.end());
@@ -221,9 +201,8 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
         while (!queue.empty() && done[queue.front()]) queue.pop_front();
         if (queue.empty()) break;
         const std::size_t threads = total_threads(healthy_exist);
-        const std::size_t size = chunk_size(threads);
-        const std::uint32_t depth = queue.size() > threads * size ? kChunksPerThread : 1;  // the prefetch, while plenty waits
-        if (p.in_flight >= depth * threads_of(p, healthy_exist)) continue;
+        const std::size_t size = chunk_size(mean_evaluation_s_, queue.size(), threads);
+        if (p.in_flight >= chunks_per_thread(queue.size(), threads, size) * threads_of(p, healthy_exist)) continue;
         // Assignments are volatile: a new evaluator's reader must have matched first (one that
         // announces itself and never matches holds its share up once, by kMatchWait).
         if (!p.matched) p.matched = bus_.assignment_reader_matched(id) || Clock::now() - p.joined > kMatchWait;
