@@ -137,5 +137,8 @@ add_test(NAME regression_goldens
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden ${CMAKE_CURRENT_BINARY_DIR}/regression)
 set_tests_properties(regression_goldens PROPERTIES LABELS regression TIMEOUT 300)
 
-# The coordinator's dispatch rules without DDS.
-srlv_add_test(unit_coordinator SOURCES unit/coordinator/chunk_size_test.cpp DEPENDS srlv_coordinator LABELS unit)
+# The coordinator's dispatch rules without DDS: chunk sizes, a batch's chunks, the evaluators' registry
+# and circuit breaker.
+srlv_add_test(unit_coordinator
+              SOURCES unit/coordinator/chunk_size_test.cpp unit/coordinator/evaluator_registry_test.cpp unit/coordinator/batch_dispatch_test.cpp
+              DEPENDS srlv_coordinator LABELS unit)

@@ -1,6 +1,7 @@
 # The campaign owner's service pieces: how batches are evaluated (threads, or evaluators over DDS), and
 # the results folder's durable files.
-add_library(srlv_coordinator STATIC campaign_evaluators.cpp evaluator_processes.cpp durable_file.cpp)
+add_library(srlv_coordinator STATIC campaign_evaluators.cpp batch_dispatch.cpp evaluator_registry.cpp evaluator_processes.cpp
+            durable_file.cpp)
 target_include_directories(srlv_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(spdlog REQUIRED)
 target_link_libraries(srlv_coordinator PUBLIC srlv_wire srlv_problem PRIVATE spdlog::spdlog srlv_warnings)

@@ -5,13 +5,13 @@
 // candidates: the result of a campaign does not depend on which evaluated it.
 
 #include <chrono>
-#include <map>
-#include <set>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "bus.hpp"
 #include "evaluator_processes.hpp"
+#include "evaluator_registry.hpp"
 #include "srlv/optimization/thread_evaluator.hpp"
 #include "srlv/problem/launcher_problem.hpp"
 
@@ -42,10 +42,6 @@ struct DdsSettings {
   bool claim_id = true;                               // watch for another owner of the id (a generated id, with its nonce, needs not)
 };
 
-// The most threads an evaluator's announced capacity counts for: a larger announcement (a bug, or a
-// hostile 4294967295) is clamped, never allocated.
-inline constexpr std::uint32_t kMaxEvaluatorCapacity = 256;
-
 // Sends each batch's candidates to the live evaluators in chunks, each chunk in the evaluator's own
 // partition (only it receives it): a few chunks in flight per evaluator thread, the next chunk to
 // whoever has room, so the work follows each evaluator's speed and the capacity its status heartbeat
@@ -69,28 +65,24 @@ inline constexpr std::uint32_t kMaxEvaluatorCapacity = 256;
 // batches it is sent one probe, a candidate also held by a healthy evaluator (so the probe never
 // stalls the batch); when it answers, it gets half its capacity, then its full capacity after a
 // batch answered in time. When every live evaluator is tripped, they all get work again.
+//
+// The rules are in units without DDS: the chunks of a batch in BatchDispatch (batch_dispatch.hpp,
+// sized by chunk_size.hpp), the evaluators' liveness, binding and breaker in EvaluatorRegistry
+// (evaluator_registry.hpp); this class carries them over the bus.
 class DdsCampaignEvaluator final : public CampaignEvaluator {
  public:
   DdsCampaignEvaluator(wire::Bus& bus, std::string campaign, DdsSettings settings = {});
   std::vector<optim::Fitness> evaluate(std::span<const optim::Vector> batch) override;
-  std::size_t live_evaluators() const { return live_.size(); }
-  long dropped_results() const { return dropped_; }
-  long rejected_results() const { return rejected_; }
-  long reassigned() const { return reassigned_; }
-  long tripped() const { return trips_; }  // times an evaluator's breaker opened
+  std::size_t live_evaluators() const { return registry_.size(); }
+  long dropped_results() const { return registry_.counts().dropped; }
+  long rejected_results() const { return registry_.counts().rejected; }
+  long reassigned() const { return registry_.counts().reassigned; }
+  long tripped() const { return registry_.trips(); }  // times an evaluator's breaker opened
 
  private:
-  struct Peer {
-    wire::Sender sender = 0;        // the participant bound to this evaluator id
-    std::uint32_t capacity = 1;     // clamped to kMaxEvaluatorCapacity
-    std::uint32_t weight = 1;       // candidates per turn now (0: tripped; capacity and recovery are at least 1)
-    bool tripped() const { return weight == 0; }
-    bool matched = false;           // its assignment reader has matched (or was given kMatchWait)
-    std::uint32_t in_flight = 0;    // chunks it holds in this batch
-    std::uint64_t tripped_batch = 0, recovered_batch = 0;
-    std::chrono::steady_clock::time_point tripped_at{}, joined{};
-  };
   void update_evaluators();
+  // Waits for a first live evaluator (at most the evaluator wait), watching for another owner.
+  void wait_for_evaluators(bool claiming);
   std::uint64_t problem_hash() const;
   // Problems of this campaign from another coordinator: a ConfigError when claiming (the first
   // batch), a warning afterwards.
@@ -98,12 +90,10 @@ class DdsCampaignEvaluator final : public CampaignEvaluator {
   wire::Bus& bus_;
   std::string campaign_;
   DdsSettings settings_;
-  std::map<std::string, Peer> live_;  // evaluator id -> its participant and health
+  EvaluatorRegistry registry_;
   std::uint64_t batch_ = 0;
-  std::size_t rotation_ = 0;      // where dispatch starts its turn
-  double mean_evaluation_s_ = 0;  // the evaluators' mean time per candidate (0: none yet), for the chunk size
   std::size_t expected_objectives_ = 1;  // the launcher problem's single objective
-  long dropped_ = 0, rejected_ = 0, reassigned_ = 0, trips_ = 0, foreign_statuses_ = 0, foreign_problems_ = 0;
+  long foreign_problems_ = 0;
   std::chrono::steady_clock::time_point created_;
 };
 

@@ -30,7 +30,8 @@ inline std::size_t chunk_size(double mean_evaluation_s, std::size_t waiting, std
   const double by_time = std::ceil(kChunkWork_s / mean_evaluation_s);
   const double least = std::ceil(kLeastChunkWork_s / mean_evaluation_s);
   const double share = std::ceil(static_cast<double>(waiting) / static_cast<double>(kChunksPerThread * threads));
-  return static_cast<std::size_t>(std::clamp(std::min(by_time, std::max(share, least)), 1.0, static_cast<double>(kMaxChunk)));
+  return static_cast<std::size_t>(
+      std::clamp(std::min(by_time, std::max(share, least)), 1.0, static_cast<double>(kMaxChunk)));
 }
 
 // The chunks an evaluator thread may hold at once: kChunksPerThread (the prefetch) while more waits
