@@ -147,3 +147,8 @@ srlv_add_test(unit_wire SOURCES unit/wire/convert_test.cpp DEPENDS srlv_wire LAB
 srlv_add_test(unit_exit_status SOURCES unit/wire/exit_status_test.cpp DEPENDS srlv_wire srlv_config LABELS unit)
 # The campaign identity: SHA-256 of the config text (services/wire/config_identity.hpp).
 srlv_add_test(unit_config_identity SOURCES unit/wire/config_identity_test.cpp DEPENDS srlv_wire LABELS unit)
+# The coordinator's dispatch rules without DDS: chunk sizes, a batch's chunks, the evaluators' registry
+# and circuit breaker.
+srlv_add_test(unit_coordinator
+              SOURCES unit/coordinator/chunk_size_test.cpp unit/coordinator/evaluator_registry_test.cpp unit/coordinator/batch_dispatch_test.cpp
+              DEPENDS srlv_coordinator LABELS unit)
