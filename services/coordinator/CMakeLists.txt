@@ -9,7 +9,7 @@ target_link_libraries(srlv_coordinator PUBLIC srlv_wire srlv_problem PRIVATE spd
 # The campaign as a library (campaign.hpp): both loops, evaluators, checkpoints, progress, results
 # folder; run by `srlv optimize`, `srlv study` and srlv-coordinator; and the study runner
 # (study_runner.hpp): a study's campaigns over one evaluator pool.
-add_library(srlv_campaign STATIC campaign.cpp study_runner.cpp)
+add_library(srlv_campaign STATIC campaign.cpp checkpoint_codec.cpp return_search.cpp results_folder.cpp study_runner.cpp)
 target_link_libraries(srlv_campaign PUBLIC srlv_coordinator srlv_report_text srlv_study srlv_problem nlohmann_json::nlohmann_json PRIVATE fmt::fmt srlv_warnings)
 
 add_executable(srlv-coordinator main.cpp)

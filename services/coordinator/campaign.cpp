@@ -22,8 +22,9 @@
 #include "config_identity.hpp"
 #include "durable_file.hpp"
 #include "campaign_evaluators.hpp"
-#include "evaluation.hpp"
-#include "flight_report.hpp"
+#include "checkpoint_codec.hpp"
+#include "results_folder.hpp"
+#include "return_search.hpp"
 #include "srlv/checkpoint.pb.h"
 #include "srlv/core/error.hpp"
 #include "srlv/optimization/archipelago.hpp"
@@ -31,7 +32,6 @@
 #include "srlv/optimization/thread_evaluator.hpp"
 #include "srlv/problem/launcher_problem.hpp"
 #include "srlv/problem/reuse_problem.hpp"
-#include "vehicle_report.hpp"
 #include "version.hpp"
 
 namespace srlv::coordinator {
@@ -44,62 +44,6 @@ std::vector<double> island_best(const optim::Archipelago& a) {
   std::vector<double> out;
   for (const auto& island : a.islands()) out.push_back(island.best().front().f.objectives.front());
   return out;
-}
-
-checkpoint::Member member_message(const optim::Member& m) {
-  checkpoint::Member out;
-  for (double v : m.x) out.add_x(v);
-  for (double v : m.f.objectives) out.add_objectives(v);
-  out.set_violation(m.f.violation);
-  return out;
-}
-
-optim::Member member_of(const checkpoint::Member& m) {
-  return {{m.x().begin(), m.x().end()}, {{m.objectives().begin(), m.objectives().end()}, m.violation()}};
-}
-
-void write_checkpoint(const fs::path& dir, const optim::Archipelago& a, std::string_view config_text,
-                      std::uint64_t seed, std::uint64_t csv_bytes, double elapsed_s) {
-  checkpoint::Checkpoint c;
-  c.set_config_hash(wire::config_identity(config_text));
-  c.set_config_sha256(wire::config_sha256(config_text));
-  c.set_seed(seed);
-  const auto state = a.state();
-  c.set_generation(state.generation);
-  c.mutable_progress()->set_last_improvement(state.last_improvement);
-  c.mutable_progress()->set_best_objective(state.best_objective);
-  for (const auto& island : state.islands) {
-    auto* i = c.add_islands();
-    for (const auto& m : island.population) *i->add_population() = member_message(m);
-    for (double v : island.F) i->add_f(v);
-    for (double v : island.CR) i->add_cr(v);
-    i->set_random_state(island.random_state);
-    i->set_generation(island.generation);
-    i->set_evaluations(island.evaluations);
-    i->mutable_progress()->set_last_improvement(island.last_improvement);
-    i->mutable_progress()->set_best_objective(island.best_objective);
-  }
-  c.set_generations_csv_bytes(csv_bytes);
-  c.set_elapsed_s(elapsed_s);
-  // Durable: a kill or a full disk at any moment leaves the last complete checkpoint.
-  write_file_durably(dir / "checkpoint.pb", c.SerializeAsString());
-}
-
-optim::Archipelago::State state_of(const checkpoint::Checkpoint& c) {
-  optim::Archipelago::State s{{}, c.generation(), c.progress().last_improvement(), c.progress().best_objective()};
-  for (const auto& i : c.islands()) {
-    optim::DeState d;
-    for (const auto& m : i.population()) d.population.push_back(member_of(m));
-    d.F.assign(i.f().begin(), i.f().end());
-    d.CR.assign(i.cr().begin(), i.cr().end());
-    d.random_state = i.random_state();
-    d.generation = i.generation();
-    d.evaluations = i.evaluations();
-    d.last_improvement = i.progress().last_improvement();
-    d.best_objective = i.progress().best_objective();
-    s.islands.push_back(std::move(d));
-  }
-  return s;
 }
 
 optim::ArchipelagoSettings archipelago_settings(const config::Document& doc, const CampaignOptions& o) {
@@ -129,23 +73,6 @@ optim::ArchipelagoSettings archipelago_settings(const config::Document& doc, con
   return s;
 }
 
-optim::IhsSettings harmony_settings(const config::Document& doc, std::uint64_t seed) {
-  const auto& c = doc.config().reuse_optimizer();
-  if (c.has_algorithm() && c.algorithm() != "IHS") doc.fail({{"reuse_optimizer"}, {"algorithm"}}, "only IHS (improved harmony search) drives the second loop");
-  optim::IhsSettings s;
-  if (c.has_memory_size()) s.memory_size = c.memory_size();
-  s.improvisations = c.has_improvisations() ? c.improvisations() : 2000;
-  if (c.has_batch()) s.batch = c.batch();
-  if (c.has_hmcr()) s.hmcr = c.hmcr();
-  if (c.has_par_min()) s.par_min = c.par_min();
-  if (c.has_par_max()) s.par_max = c.par_max();
-  if (c.has_bw_min()) s.bw_min = c.bw_min();
-  if (c.has_bw_max()) s.bw_max = c.bw_max();
-  s.seed = c.has_seed() ? c.seed() : seed;
-  return s;
-}
-
-
 // A loopback-only Cyclone DDS configuration (deploy/cyclonedds/loopback.xml), used when
 // CYCLONEDDS_URI is not set: a local campaign keeps its traffic on 127.0.0.1.
 constexpr const char* kLoopbackConfig =
@@ -159,11 +86,6 @@ std::string duration_text(double seconds) {
   return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  f << text;
-}
 
 }  // namespace
 
@@ -288,283 +210,235 @@ std::uint64_t Campaign::seed() const { return s_->settings.island.seed; }
 long Campaign::generations() const { return s_->settings.stop.generations; }
 const std::string& Campaign::campaign_id() const { return s_->campaign; }
 
-CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atomic<bool>* stop) {
-  const auto& o = s_->o;
-  const auto& doc = s_->doc;
-  const auto& settings = s_->settings;
-  const auto& launcher = *s_->launcher;
-  const auto& space = launcher.space();
-  const auto& out = s_->out;
-  const auto& config_text = s_->config_text;
-  const auto config_hash = s_->config_hash;
-  const auto& campaign = s_->campaign;
-  const unsigned threads = s_->threads;
-  const int processes = s_->processes;
-  const auto report = [&](ProgressEvent::Kind kind, long generation, long evaluations) {
-    ProgressEvent e;
-    e.kind = kind;
-    e.campaign = campaign;
-    e.domain = o.domain;
-    e.generation = generation;
-    e.generations = settings.stop.generations;
-    e.evaluations = evaluations;
-    return e;
-  };
-  const auto publish = [&](const ProgressEvent& e) {
-    if (on_progress) on_progress(e);
-  };
-  const auto stopped = [&] { return stop && stop->load(); };
-  fs::create_directories(out);
-  write_text(out / "version.txt", report::version_text() + "\n");  // the build that (last) wrote this folder
+namespace {
 
-  // The evaluators: threads of this process, or evaluator processes on DDS (one partition per
-  // campaign): started here and stopped with the campaign, or started by others.
+// Who evaluates the first loop's candidates: threads of this process, or evaluator processes on DDS
+// (one partition per campaign), started here and stopped with the campaign, or started by others.
+struct Evaluators {
   std::unique_ptr<wire::Bus> bus;
   std::unique_ptr<EvaluatorProcesses> workers;
-  std::unique_ptr<CampaignEvaluator> campaign_evaluator;
-  if (processes == 0) {
-    campaign_evaluator = std::make_unique<ThreadCampaignEvaluator>(launcher, threads);
-  } else {
-    use_loopback_dds_unless_configured();
-    bus = std::make_unique<wire::Bus>(o.domain, campaign, wire::Role::coordinator);
-    bus->publish(wire::ProblemMessage{campaign, config_text, wire::model_version(), config_hash});
-    if (o.source == EvaluatorSource::local_processes)
-      workers = std::make_unique<EvaluatorProcesses>(sibling_executable("srlv-evaluator"), processes, o.domain, campaign);
-    else if (o.source == EvaluatorSource::external)
-      publish(report(ProgressEvent::Kind::waiting_for_evaluators, 0, 0));
-    campaign_evaluator = std::make_unique<DdsCampaignEvaluator>(*bus, campaign, s_->dds_settings);
-  }
-  auto& evaluator = *campaign_evaluator;
+  std::unique_ptr<CampaignEvaluator> evaluator;
+  const DdsCampaignEvaluator* dds() const { return dynamic_cast<const DdsCampaignEvaluator*>(evaluator.get()); }
+};
 
-  // First loop: the vehicle and its ascent.
-  optim::Archipelago archipelago(space.bounds(), settings);
-  double elapsed_before_s = 0;
-  std::ofstream generations;
-  if (o.resume) {
+// The first loop's files: generations.csv (a row per member and generation), the result journal and
+// the checkpoint, all durable after every generation.
+class GenerationFiles {
+ public:
+  GenerationFiles(const fs::path& out, bool resume, long generation, std::uint64_t csv_bytes, const std::vector<std::string>& names)
+      : out_(out), journal_(out, resume, generation) {
+    if (resume) {
+      fs::resize_file(out / "generations.csv", csv_bytes);
+      csv_.open(out / "generations.csv", std::ios::app);
+      return;
+    }
+    csv_.open(out / "generations.csv");
+    csv_ << "generation,island,member,fitness,violation,case";
+    for (const auto& n : names) csv_ << ',' << n;
+    csv_ << '\n';
+  }
+
+  void append(const optim::Archipelago& a, const problem::LauncherProblemSettings& settings, const CheckpointHeader& header) {
+    for (std::size_t k = 0; k < a.islands().size(); ++k) {
+      const auto& population = a.islands()[k].population();
+      for (std::size_t m = 0; m < population.size(); ++m) {
+        const auto& member = population[m];
+        csv_ << a.generation() << ',' << k + 1 << ',' << m + 1 << ',' << fmt::format("{:.10g}", member.f.objectives.front()) << ','
+             << member.f.violation << ',' << problem::launcher_case_of(member.f, settings);
+        for (double v : member.x) csv_ << ',' << fmt::format("{:.10g}", v);
+        csv_ << '\n';
+      }
+    }
+    csv_.flush();
+    if (!csv_) throw std::runtime_error(fmt::format("cannot write {}: {}", (out_ / "generations.csv").string(), std::strerror(errno)));
+    sync_file(out_ / "generations.csv");
+    journal_.append(generation_record(a));
+    auto h = header;
+    h.csv_bytes = static_cast<std::uint64_t>(csv_.tellp());
+    write_checkpoint(out_, a, h);
+  }
+
+  const ResultJournal& journal() const { return journal_; }
+
+ private:
+  fs::path out_;
+  std::ofstream csv_;
+  ResultJournal journal_;
+};
+
+}  // namespace
+
+// The run of one campaign: its state between the phases of Campaign::run.
+struct Campaign::Run {
+  const State& s;
+  const ProgressHandler& on_progress;
+  const std::atomic<bool>* stop;
+  Evaluators evaluators;
+  optim::Archipelago archipelago;
+  Clock::time_point started;
+  optim::Vector best_x;  // the member `best_eval` evaluated
+  problem::Evaluation best_eval;
+
+  Run(const State& state, const ProgressHandler& handler, const std::atomic<bool>* stop_flag)
+      : s(state), on_progress(handler), stop(stop_flag), archipelago(state.launcher->space().bounds(), state.settings) {}
+
+  bool stopped() const { return stop && stop->load(); }
+  ProgressEvent event(ProgressEvent::Kind kind, long evaluations) const {
+    ProgressEvent e;
+    e.kind = kind;
+    e.campaign = s.campaign;
+    e.domain = s.o.domain;
+    e.generation = archipelago.generation();
+    e.generations = s.settings.stop.generations;
+    e.evaluations = evaluations;
+    return e;
+  }
+  void publish(const ProgressEvent& e) const {
+    if (on_progress) on_progress(e);
+  }
+
+  void start_evaluators() {
+    if (s.processes == 0) {
+      evaluators.evaluator = std::make_unique<ThreadCampaignEvaluator>(*s.launcher, s.threads);
+      return;
+    }
+    use_loopback_dds_unless_configured();
+    evaluators.bus = std::make_unique<wire::Bus>(s.o.domain, s.campaign, wire::Role::coordinator);
+    evaluators.bus->publish(wire::ProblemMessage{s.campaign, s.config_text, wire::model_version(), s.config_hash});
+    if (s.o.source == EvaluatorSource::local_processes)
+      evaluators.workers = std::make_unique<EvaluatorProcesses>(sibling_executable("srlv-evaluator"), s.processes, s.o.domain, s.campaign);
+    else if (s.o.source == EvaluatorSource::external)
+      publish(event(ProgressEvent::Kind::waiting_for_evaluators, 0));
+    evaluators.evaluator = std::make_unique<DdsCampaignEvaluator>(*evaluators.bus, s.campaign, s.dds_settings);
+  }
+
+  // --resume: the archipelago from the checkpoint, after checking that it is this campaign's and that
+  // generations.csv holds what it counts. Returns the checkpoint's csv bytes and wall time.
+  std::pair<std::uint64_t, double> restore() {
+    const auto path = s.out / "checkpoint.pb";
     checkpoint::Checkpoint c;
-    std::ifstream f(out / "checkpoint.pb", std::ios::binary);
-    if (!f || !c.ParseFromIstream(&f)) throw InputError((out / "checkpoint.pb").string() + ":0: --resume: no readable checkpoint");
-    if (!wire::same_config(c.config_hash(), c.config_sha256(), config_text) || c.seed() != settings.island.seed)
-      throw InputError(o.config_path + ":0: --resume: the checkpoint is of another config or seed");
+    std::ifstream f(path, std::ios::binary);
+    if (!f || !c.ParseFromIstream(&f)) throw InputError(path.string() + ":0: --resume: no readable checkpoint");
+    if (!wire::same_config(c.config_hash(), c.config_sha256(), s.config_text) || c.seed() != s.settings.island.seed)
+      throw InputError(s.o.config_path + ":0: --resume: the checkpoint is of another config or seed");
     try {
       archipelago.restore(state_of(c));
     } catch (const std::invalid_argument& e) {
-      throw InputError(o.config_path + ":0: --resume: " + e.what());
+      throw InputError(s.o.config_path + ":0: --resume: " + e.what());
     }
-    check_resume_prefix(out / "generations.csv", c.generations_csv_bytes(),
-                        1 + static_cast<std::uint64_t>(c.generation()) * static_cast<std::uint64_t>(settings.islands * settings.island.population));
-    fs::resize_file(out / "generations.csv", c.generations_csv_bytes());
-    generations.open(out / "generations.csv", std::ios::app);
-    elapsed_before_s = c.elapsed_s();
-    publish(report(ProgressEvent::Kind::resumed, archipelago.generation(), 0));
-  } else {
-    generations.open(out / "generations.csv");
-    generations << "generation,island,member,fitness,violation,case";
-    for (const auto& n : space.names()) generations << ',' << n;
-    generations << '\n';
+    const auto members = static_cast<std::uint64_t>(s.settings.islands * s.settings.island.population);
+    check_resume_prefix(s.out / "generations.csv", c.generations_csv_bytes(), 1 + static_cast<std::uint64_t>(c.generation()) * members);
+    publish(event(ProgressEvent::Kind::resumed, 0));
+    return {c.generations_csv_bytes(), c.elapsed_s()};
   }
-  const auto started = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(elapsed_before_s));
-  ResultJournal journal(out, o.resume, archipelago.generation());  // the archive's records, on disk
-  checkpoint::ResultArchive archive;
-  archive.set_config_text(config_text);
-  archive.set_seed(settings.island.seed);
-  for (const auto& n : space.names()) archive.add_parameter_names(n);
-  double best_price = 0;
-  optim::Vector best_x;
-  problem::Evaluation best_eval;
-  while (!archipelago.done() && !stopped()) {
-    const auto batch = archipelago.ask();
-    const auto fitness = evaluator.evaluate(batch);
-    archipelago.tell(fitness);
-    int feasible = 0;
-    for (const auto& e : evaluator.last()) feasible += e.fitness_case == problem::FitnessCase::orbit_reached;
-    for (std::size_t k = 0; k < archipelago.islands().size(); ++k) {
-      const auto& population = archipelago.islands()[k].population();
-      for (std::size_t m = 0; m < population.size(); ++m) {
-        const auto& member = population[m];
-        generations << archipelago.generation() << ',' << k + 1 << ',' << m + 1 << ',' << fmt::format("{:.10g}", member.f.objectives.front())
-                    << ',' << member.f.violation << ',';
-        generations << problem::launcher_case_of(member.f, launcher.settings());
-        for (double v : member.x) generations << ',' << fmt::format("{:.10g}", v);
-        generations << '\n';
-      }
-    }
-    checkpoint::GenerationRecord record;
-    record.set_generation(archipelago.generation());
-    for (const auto& island : archipelago.islands()) {
-      auto* i = record.add_islands();
-      for (const auto& m : island.population()) *i->add_population() = member_message(m);
-      i->set_generation(island.generation());
-      i->set_evaluations(island.evaluations());
-    }
-    generations.flush();
-    if (!generations) throw std::runtime_error(fmt::format("cannot write {}: {}", (out / "generations.csv").string(), std::strerror(errno)));
-    sync_file(out / "generations.csv");
-    journal.append(record);
-    write_checkpoint(out, archipelago, config_text, settings.island.seed, static_cast<std::uint64_t>(generations.tellp()),
-                     std::chrono::duration<double>(Clock::now() - started).count());
+
+  // The best member's evaluation, again only when the best changes: the coordinator's CPU is the evaluators'.
+  void evaluate_best() {
     const auto best = archipelago.best().front();
-    if (best.x != best_x) {  // re-evaluated only when the best changes: the coordinator's CPU is the evaluators'
-      best_x = best.x;
-      best_eval = launcher.evaluate(best.x);
-    }
-    best_price = best_eval.price_per_flight;
+    if (best.x == best_x) return;
+    best_x = best.x;
+    best_eval = s.launcher->evaluate(best.x);
+  }
+
+  void report_generation(std::size_t batch_size, int feasible) const {
+    const auto best = archipelago.best().front();
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
     const double rate = static_cast<double>(archipelago.evaluations()) / std::max(1e-9, elapsed);
-    const double left = static_cast<double>(settings.stop.generations - archipelago.generation()) * elapsed /
-                        static_cast<double>(std::max(1L, archipelago.generation()));
-    if (bus) {
-      const auto* dds = dynamic_cast<const DdsCampaignEvaluator*>(campaign_evaluator.get());
-      bus->publish(wire::ProgressMessage{campaign, archipelago.done() ? "finished" : "running", archipelago.generation(),
-                                         settings.stop.generations, archipelago.evaluations(), rate, best.f.objectives.front(), best_price,
-                                         best_eval.fitness_case == problem::FitnessCase::orbit_reached,
-                                         static_cast<double>(feasible) / static_cast<double>(batch.size()),
-                                         dds ? static_cast<std::uint32_t>(dds->live_evaluators()) : 0u, best.x, island_best(archipelago)});
+    const double feasible_fraction = static_cast<double>(feasible) / static_cast<double>(batch_size);
+    const bool orbit = best_eval.fitness_case == problem::FitnessCase::orbit_reached;
+    if (evaluators.bus) {
+      const auto* dds = evaluators.dds();
+      evaluators.bus->publish(wire::ProgressMessage{s.campaign, archipelago.done() ? "finished" : "running", archipelago.generation(),
+                                                    s.settings.stop.generations, archipelago.evaluations(), rate, best.f.objectives.front(),
+                                                    best_eval.price_per_flight, orbit, feasible_fraction,
+                                                    dds ? static_cast<std::uint32_t>(dds->live_evaluators()) : 0u, best.x, island_best(archipelago)});
     }
-    auto e = report(ProgressEvent::Kind::generation, archipelago.generation(), archipelago.evaluations());
+    auto e = event(ProgressEvent::Kind::generation, archipelago.evaluations());
     e.evaluations_per_s = rate;
     e.best_fitness = best.f.objectives.front();
-    e.best_price_per_flight = best_price;
-    e.feasible_fraction = static_cast<double>(feasible) / static_cast<double>(batch.size());
-    e.seconds_left = left;
-    e.best_reaches_orbit = best_eval.fitness_case == problem::FitnessCase::orbit_reached;
+    e.best_price_per_flight = best_eval.price_per_flight;
+    e.feasible_fraction = feasible_fraction;
+    e.seconds_left = static_cast<double>(s.settings.stop.generations - archipelago.generation()) * elapsed /
+                     static_cast<double>(std::max(1L, archipelago.generation()));
+    e.best_reaches_orbit = orbit;
     publish(e);
   }
-  const bool interrupted = stopped() && !archipelago.done();
-  if (interrupted) publish(report(ProgressEvent::Kind::interrupted, archipelago.generation(), archipelago.evaluations()));
-  long reassigned = 0, dropped = 0;
-  if (const auto* dds = dynamic_cast<const DdsCampaignEvaluator*>(campaign_evaluator.get())) {
-    reassigned = dds->reassigned();
-    dropped = dds->dropped_results();
+
+  // The first loop (the vehicle and its ascent), from the checkpoint when resuming, to its end or a stop.
+  void first_loop(GenerationFiles& files, double elapsed_before_s) {
+    started = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(elapsed_before_s));
+    auto& evaluator = *evaluators.evaluator;
+    while (!archipelago.done() && !stopped()) {
+      const auto batch = archipelago.ask();
+      archipelago.tell(evaluator.evaluate(batch));
+      int feasible = 0;
+      for (const auto& e : evaluator.last()) feasible += e.fitness_case == problem::FitnessCase::orbit_reached;
+      const double elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
+      files.append(archipelago, s.launcher->settings(), {.config_text = s.config_text, .seed = s.settings.island.seed, .elapsed_s = elapsed_s});
+      evaluate_best();
+      report_generation(batch.size(), feasible);
+    }
   }
-  const auto best = archipelago.best().front();
-  if (best.x != best_x) best_eval = launcher.evaluate(best.x);
-  config::Config optimum = launcher.filled(best.x);
+
+  CampaignAnswer answer(ReturnSearchResult search) const {
+    const auto* dds = evaluators.dds();
+    return {.command = s.o.command,
+            .config_path = s.o.config_path,
+            .best = archipelago.best().front(),
+            .names = s.launcher->space().names(),
+            .evaluation = best_eval,
+            .search = std::move(search),
+            .evaluations = archipelago.evaluations(),
+            .generations = archipelago.generation(),
+            .seed = s.settings.island.seed,
+            .threads = s.threads,
+            .evaluator_processes = s.processes,
+            .reassigned_candidates = dds ? dds->reassigned() : 0,
+            .dropped_results = dds ? dds->dropped_results() : 0,
+            .wall_time_s = std::chrono::duration<double>(Clock::now() - started).count()};
+  }
+};
+
+CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atomic<bool>* stop) {
+  const auto& s = *s_;
+  fs::create_directories(s.out);
+  write_text(s.out / "version.txt", report::version_text() + "\n");  // the build that (last) wrote this folder
+  Run r(s, on_progress, stop);
+  r.start_evaluators();
+  const auto [csv_bytes, elapsed_before_s] = s.o.resume ? r.restore() : std::pair<std::uint64_t, double>{0, 0};
+  GenerationFiles files(s.out, s.o.resume, r.archipelago.generation(), csv_bytes, s.launcher->space().names());
+  r.first_loop(files, elapsed_before_s);
+  const bool interrupted = r.stopped() && !r.archipelago.done();
+  if (interrupted) r.publish(r.event(ProgressEvent::Kind::interrupted, r.archipelago.evaluations()));
+  r.evaluate_best();
 
   // Second loop: the first stage's return, when it has free parameters and the ascent separates it.
-  nlohmann::json parameters = nlohmann::json::object();
-  for (std::size_t i = 0; i < space.size(); ++i) parameters[space.names()[i]] = best.x[i];
-  std::vector<double> reuse_vector;
-  std::string reuse_note;
-  {
-    const auto filled_doc = config::Document::from_config(optimum, doc->file_name());
-    const problem::DesignSpace reuse_space(*filled_doc, problem::Scope::return_trajectory, {"landing_burn_start_altitude_m"});
-    const bool reusable = optimum.has_reuse() && optimum.reuse().mode() != config::EXPENDABLE;
-    if (launcher.settings().coupled_return) {
-      // The vector held the return's parameters already.
-    } else if (reusable && reuse_space.size() > 0 && best_eval.fitness_case != problem::FitnessCase::infeasible_vehicle) {
-      const problem::ReuseProblem reuse(*filled_doc);
-      if (reuse.ascent_flown()) {
-        optim::HarmonySearch ihs(reuse_space.bounds(), harmony_settings(*doc, settings.island.seed));
-        optim::ThreadEvaluator ihs_evaluator([&](const optim::Vector& x) { return reuse.evaluate(x).fitness; }, threads);
-        optim::run(ihs, ihs_evaluator, [&](const optim::Algorithm& a) {
-          publish(report(ProgressEvent::Kind::return_search, archipelago.generation(), a.evaluations()));
-        });
-        // From the front, the landing closest to the requirements: altitude (m) + speed (m/s) + distance (km).
-        const auto front = ihs.best();
-        const auto score = [](const optim::Member& m) { return m.f.objectives[0] + m.f.objectives[1] + m.f.objectives[2] / 1000; };
-        const auto chosen = *std::min_element(front.begin(), front.end(), [&](const auto& a, const auto& b) { return score(a) < score(b); });
-        reuse_vector = chosen.x;
-        optimum = reuse.filled(chosen.x);
-        for (std::size_t i = 0; i < reuse_space.size(); ++i) parameters[reuse_space.names()[i]] = chosen.x[i];
-        std::ofstream front_csv(out / "reuse_front.csv");
-        front_csv << "f1_altitude,f2_speed,f3_distance";
-        for (const auto& n : reuse_space.names()) front_csv << ',' << n;
-        front_csv << '\n';
-        for (const auto& m : front) {
-          front_csv << fmt::format("{:.8g},{:.8g},{:.8g}", m.f.objectives[0], m.f.objectives[1], m.f.objectives[2]);
-          for (double v : m.x) front_csv << ',' << fmt::format("{:.10g}", v);
-          front_csv << '\n';
-        }
-      } else {
-        reuse_note = "the optimum's first stage did not separate: no return to optimise";
-      }
-    }
-    if (reuse_vector.empty() && reuse_space.size() > 0) {
-      // No second loop: the return's free parameters at the middle of their bounds, to fly the optimum.
-      std::vector<double> middle;
-      for (std::size_t i = 0; i < reuse_space.size(); ++i) middle.push_back((reuse_space.bounds().lower[i] + reuse_space.bounds().upper[i]) / 2);
-      optimum = reuse_space.fill(optimum, middle);
-      if (reuse_note.empty()) reuse_note = "no return optimised (an expendable or infeasible optimum): its free parameters are at mid-range";
-    }
-  }
+  const auto best = r.archipelago.best().front();
+  auto search = search_return(s.launcher->filled(best.x),
+                              {.problem = s.doc.get(),
+                               .coupled = s.launcher->settings().coupled_return,
+                               .vehicle_feasible = r.best_eval.fitness_case != problem::FitnessCase::infeasible_vehicle,
+                               .seed = s.settings.island.seed,
+                               .threads = s.threads},
+                              [&](long evaluations) { r.publish(r.event(ProgressEvent::Kind::return_search, evaluations)); });
+  const auto written = write_results_folder(s.out, r.answer(std::move(search)));
 
-  // The optimum as a config of fixed values, and its reports as the commands print them.
-  std::string text;
-  google::protobuf::TextFormat::PrintToString(optimum, &text);
-  write_text(out / "optimum.pbtxt", "# The optimum of " + o.command + " --config " + o.config_path + ", every parameter fixed.\n" + text);
-  const std::string optimum_path = (out / "optimum.pbtxt").string();
-  // The optimum of a campaign without a buildable design (every candidate infeasible) may break a
-  // rule of a fixed design (a nozzle wider than its interstage, say): that is the campaign's result,
-  // reported with its reason, not an error in the user's config.
-  std::string unbuildable;
-  const auto unless_unbuildable = [&](const auto& read) -> decltype(read()) {
-    try {
-      return read();
-    } catch (const config::ConfigError& e) {
-      unbuildable = fmt::format("the optimum is not a buildable design: {}", e.what());
-      return {};
-    }
-  };
-  const auto priced = unless_unbuildable([&] { return report::price_config(optimum_path); });
-  nlohmann::json result = {{"fitness", best.f.objectives},
-                           {"violation", best.f.violation},
-                           {"fitness_case", static_cast<int>(best_eval.fitness_case)},
-                           {"design_vector", best.x},
-                           {"reuse_vector", reuse_vector},
-                           {"parameters", parameters},
-                           {"price_per_flight", best_eval.price_per_flight},
-                           {"gtow_kg", best_eval.gtow_kg},
-                           {"feasible", best_eval.fitness_case == problem::FitnessCase::orbit_reached},
-                           {"reason", best_eval.reason},
-                           {"evaluations", archipelago.evaluations()},
-                           {"generations", archipelago.generation()},
-                           {"seed", settings.island.seed},
-                           {"threads", threads},
-                           {"evaluator_processes", processes},
-                           {"reassigned_candidates", reassigned},
-                           {"dropped_results", dropped},
-                           {"wall_time_s", std::chrono::duration<double>(Clock::now() - started).count()}};
-  if (priced.priced) {
-    result["currency"] = priced.priced->money.currency();
-    result["year"] = priced.priced->money.year();
-    write_text(out / "vehicle.txt", report::vehicle_text(*priced.priced));
-    write_text(out / "cost.txt", report::cost_text(*priced.priced));
-    auto json = report::vehicle_json(*priced.priced);
-    json["cost"] = report::cost_json(*priced.priced);
-    write_text(out / "cost.json", json.dump(2));
-  }
-  std::string reason;
-  const auto flight = unbuildable.empty() ? unless_unbuildable([&] { return report::fly_config(optimum_path, (out / "flight").string(), &reason); })
-                                          : std::nullopt;
-  if (!unbuildable.empty()) result["reason"] = best_eval.reason.empty() ? unbuildable : best_eval.reason + "; " + unbuildable;
-  if (flight) {
-    write_text(out / "flight.txt", report::flight_text(*flight));
-    write_text(out / "flight.json", report::flight_json(*flight).dump(2));
-    if (flight->descent) result["landed"] = flight->descent->landed;
-  }
-  if (!reuse_note.empty()) result["reuse_note"] = reuse_note;
-  write_text(out / "optimum.json", result.dump(2));
+  checkpoint::ResultArchive archive;  // results.pb: the whole campaign, also after a resume
+  archive.set_config_text(s.config_text);
+  archive.set_seed(s.settings.island.seed);
+  for (const auto& n : s.launcher->space().names()) archive.add_parameter_names(n);
   *archive.mutable_optimum() = member_message(best);
-  archive.set_evaluations(archipelago.evaluations());
-  {
-    journal.write_archive(archive, out / "results.pb");  // the whole campaign, also after a resume
-  }
-  std::string summary = fmt::format("{}: {} evaluations, {} generations, seed {}, {} threads, {:.1f} s\n\n", o.command, archipelago.evaluations(),
-                                    archipelago.generation(), settings.island.seed, threads, result["wall_time_s"].get<double>());
-  summary += fmt::format("fitness {:.10g} (case {}: {})\n", best.f.objectives.front(), static_cast<int>(best_eval.fitness_case), best_eval.reason);
-  if (priced.priced) summary += fmt::format("price per flight {:.0f} {}, GTOW {:.0f} kg\n", best_eval.price_per_flight, priced.priced->money.unit(), best_eval.gtow_kg);
-  summary += "\nparameters:\n";
-  for (const auto& [name, value] : parameters.items()) summary += fmt::format("  {:<45} {:.6g}\n", name, value.get<double>());
-  write_text(out / "summary.txt", summary);
-  auto finished = report(ProgressEvent::Kind::finished, archipelago.generation(), archipelago.evaluations());
+  archive.set_evaluations(r.archipelago.evaluations());
+  files.journal().write_archive(archive, s.out / "results.pb");
+
+  auto finished = r.event(ProgressEvent::Kind::finished, r.archipelago.evaluations());
   finished.best_fitness = best.f.objectives.front();
-  finished.best_price_per_flight = best_eval.price_per_flight;
-  finished.best_reaches_orbit = best_eval.fitness_case == problem::FitnessCase::orbit_reached;
-  publish(finished);
-  workers.reset();  // the results are written: stop the evaluator processes (SIGTERM, then SIGKILL after 3 s)
-  bus.reset();
-  return {result, summary, interrupted};
+  finished.best_price_per_flight = r.best_eval.price_per_flight;
+  finished.best_reaches_orbit = r.best_eval.fitness_case == problem::FitnessCase::orbit_reached;
+  r.publish(finished);
+  r.evaluators.workers.reset();  // the results are written: stop the evaluator processes (SIGTERM, then SIGKILL after 3 s)
+  r.evaluators.bus.reset();
+  return {written.optimum, written.summary, interrupted};
 }
 
 }  // namespace srlv::coordinator

@@ -121,6 +121,7 @@ class Campaign {
 
  private:
   struct State;
+  struct Run;
   std::unique_ptr<State> s_;
 };
 

@@ -33,5 +33,6 @@ struct PricedOrInfeasible {
   std::string infeasible_reason;
 };
 PricedOrInfeasible price_config(const std::string& config_path);
+PricedOrInfeasible price_design(const config::Document& doc);  // the same, of a config already read
 
 }  // namespace srlv::report

@@ -150,8 +150,11 @@ void write_histories(const std::vector<PhaseHistory>& phases, const std::filesys
 }  // namespace
 
 std::optional<FlightResult> fly_config(const std::string& config_path, const std::string& out_dir, std::string* infeasible_reason) {
-  const auto doc = load_config(config_path);
-  const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::fixed_design);
+  return fly_design(*load_config(config_path), out_dir, infeasible_reason);
+}
+
+std::optional<FlightResult> fly_design(const config::Document& doc, const std::string& out_dir, std::string* infeasible_reason) {
+  const auto inputs = problem::read_problem_inputs(doc, problem::InputsOf::fixed_design);
   const auto flown = problem::evaluate(inputs, {.flights = problem::Flights::ascent_and_return, .record_history = !out_dir.empty()});
   if (!flown.built()) {
     if (infeasible_reason) *infeasible_reason = flown.infeasible_reason;
