@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/core/constants.hpp"
@@ -40,12 +41,14 @@ PathLimits read_limits(const Document& doc, const PathConstraints& c, PathLimits
 
 }  // namespace
 
-FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs, FreeParameters free) {
+namespace {
+
+using ParamReader = std::function<double(const Parameter&, const FieldPath&)>;
+
+// The mission block: launch site, azimuth, throttle, target orbit, and the stages' pitch points.
+::srlv::Mission read_mission(const Document& doc, const ParamReader& param) {
   const auto& cfg = doc.config();
-  const bool free_allowed = return_inputs == ReturnInputs::check || free == FreeParameters::mid_range;
-  const auto param = [&](const Parameter& p, const FieldPath& path) { return param_value(doc, p, path, free_allowed); };
-  FlightInputs in;
-  auto& m = in.mission;
+  ::srlv::Mission m;
   const auto& mc = cfg.mission();
   const FieldPath mission_path = {{"mission"}};
   if (!mc.has_launch_site()) doc.fail(mission_path, "has no launch_site");
@@ -110,9 +113,15 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
     if (points.empty()) doc.fail({{"stage", k}}, "has no pitch_deg points");
     m.pitch_deg.push_back(points);
   }
+  return m;
+}
 
+// The flight block: integration settings, nozzle flow, the ascent's and the descent's path limits.
+void read_flight_block(const Document& doc, const VehicleDesign& design, FlightInputs& in) {
+  const auto& fl = doc.config().flight();
   auto& s = in.settings;
-  const auto& fl = cfg.flight();
+  auto& m = in.mission;
+  auto& p = in.plan;
   if (fl.has_relative_tolerance()) {
     if (!(fl.relative_tolerance() > 0 && fl.relative_tolerance() < 1e-2)) doc.fail({{"flight"}, {"relative_tolerance"}}, "must be in (0, 0.01)");
     s.relative_tolerance = fl.relative_tolerance();
@@ -128,7 +137,6 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   m.meco_altitude_above_downrange =
       fl.ascent().has_meco_altitude_above_downrange() ? fl.ascent().meco_altitude_above_downrange() : design.reuse.mode == ::srlv::ReuseMode::rtls;
 
-  auto& p = in.plan;
   p.mode = design.reuse.mode;
   p.descent = read_limits(doc, fl.descent(), p.descent, "descent");
   p.grid_fin_axial_coefficient = fl.grid_fin_axial_coefficient();
@@ -137,7 +145,11 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
       doc.fail({{"flight"}, {"retro_propulsion_drag_floor"}}, "must be in [0, 1]");
     p.retro_propulsion_drag_floor = fl.retro_propulsion_drag_floor();
   }
-  if (p.mode == ::srlv::ReuseMode::expendable || return_inputs == ReturnInputs::skip) return in;
+}
+
+// The reuse block's return plan: engines, throttle, the burns' parameters.
+void read_return_plan(const Document& doc, const VehicleDesign& design, const ParamReader& param, ReturnPlan& p) {
+  const auto& cfg = doc.config();
   const auto& r = cfg.reuse();
   const int first_engines = design.stages.front().engines;
   const auto engines = [&](std::string_view field, bool has, int value, int& target) {
@@ -189,6 +201,18 @@ FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design
   }
   if (r.has_landing_downrange_m()) p.landing_downrange_m = param(r.landing_downrange_m(), {{"reuse"}, {"landing_downrange_m"}});
   if (auto fault = return_plan_fault(p)) doc.fail({{"reuse"}, {fault->field}}, fault->message);
+}
+
+}  // namespace
+
+FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs, FreeParameters free) {
+  const bool free_allowed = return_inputs == ReturnInputs::check || free == FreeParameters::mid_range;
+  const ParamReader param = [&](const Parameter& p, const FieldPath& path) { return param_value(doc, p, path, free_allowed); };
+  FlightInputs in;
+  in.mission = read_mission(doc, param);
+  read_flight_block(doc, design, in);
+  if (in.plan.mode == ::srlv::ReuseMode::expendable || return_inputs == ReturnInputs::skip) return in;
+  read_return_plan(doc, design, param, in.plan);
   return in;
 }
 
