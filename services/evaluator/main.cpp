@@ -74,13 +74,19 @@ struct Work {
       o.fitness_case = static_cast<int>(problem::FitnessCase::orbit_reached);
       o.price_per_flight = f;
     } else {
-      const auto e = samples ? uncertainty::to_evaluation(samples->evaluate(c.x)) : launcher->evaluate(c.x);
-      o.objectives = e.fitness.objectives;
-      o.violation = e.fitness.violation;
-      o.fitness_case = static_cast<int>(e.fitness_case);
-      o.price_per_flight = e.price_per_flight;
-      o.gtow_kg = e.gtow_kg;
-      o.landing = !e.landed ? wire::Landing::not_flown : *e.landed ? wire::Landing::landed : wire::Landing::missed;
+      // A candidate that cannot be evaluated is answered with why (its chunk's other candidates are
+      // answered too), so that the coordinator sends it elsewhere at once instead of at its deadline.
+      try {
+        const auto e = samples ? uncertainty::to_evaluation(samples->evaluate(c.x)) : launcher->evaluate(c.x);
+        o.objectives = e.fitness.objectives;
+        o.violation = e.fitness.violation;
+        o.fitness_case = static_cast<int>(e.fitness_case);
+        o.price_per_flight = e.price_per_flight;
+        o.gtow_kg = e.gtow_kg;
+        o.landing = !e.landed ? wire::Landing::not_flown : *e.landed ? wire::Landing::landed : wire::Landing::missed;
+      } catch (const std::exception& e) {
+        o = wire::Outcome{.index = c.index, .error = fmt::format("the evaluation failed: {}", e.what())};
+      }
     }
     o.seconds = std::chrono::duration<double>(Clock::now() - started).count();
     return o;
