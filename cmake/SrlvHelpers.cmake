@@ -19,13 +19,32 @@ function(srlv_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} PRIVATE srlv_warnings)
 endfunction()
 
-# srlv_add_test(name SOURCES ... DEPENDS ... LABELS ...): a GoogleTest program registered with CTest.
+# srlv_use_examples(target): the target's code finds the shipped configs at SRLV_EXAMPLES_DIR.
+function(srlv_use_examples target)
+  target_compile_definitions(${target} PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endfunction()
+
+# srlv_add_test(name SOURCES ... DEPENDS ... LABELS ... [EXAMPLES]): a GoogleTest program registered
+# with CTest. EXAMPLES: SRLV_EXAMPLES_DIR names examples/.
 function(srlv_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "EXAMPLES" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} srlv_test_support GTest::gtest_main srlv_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(ARG_EXAMPLES)
+    srlv_use_examples(${name})
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
+endfunction()
+
+# srlv_add_benchmark(name SOURCES ... DEPENDS ... [EXAMPLES]): a Google Benchmark program, run by hand.
+function(srlv_add_benchmark name)
+  cmake_parse_arguments(ARG "EXAMPLES" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} benchmark::benchmark srlv_warnings)
+  if(ARG_EXAMPLES)
+    srlv_use_examples(${name})
+  endif()
 endfunction()
 
 # srlv_embed_files(target BASE_DIR dir FILES ...): compiles text files into a library so that the

@@ -1,7 +1,7 @@
 // Flow separation in the vehicle and the flight (issue 14, section 5): the reference design's vacuum
 // upper stage separates at sea level and its sea-level-sized first stage does not (Summerfield's
 // criterion, p_e < 0.4 p_a; Sutton and Biblarz, Rocket Propulsion Elements, section 3.3); the flight
-// takes its thrust from thrust_at_ambient (tests/unit/propulsion_test.cpp checks it against the
+// takes its thrust from thrust_at_ambient (tests/unit/propulsion/propulsion_test.cpp checks it against the
 // isentropic relations) under the config's convention, read and range-checked at load.
 #include <gtest/gtest.h>
 
