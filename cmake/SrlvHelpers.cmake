@@ -24,17 +24,59 @@ function(srlv_use_examples target)
   target_compile_definitions(${target} PRIVATE SRLV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 endfunction()
 
-# srlv_add_test(name SOURCES ... DEPENDS ... LABELS ... [EXAMPLES]): a GoogleTest program registered
-# with CTest. EXAMPLES: SRLV_EXAMPLES_DIR names examples/.
+# The DDS domains of the tests that run on DDS. Under ctest -j two tests on one domain see each
+# other's participants, so each CTest test gets domains of its own, handed out in order from
+# SRLV_TEST_DOMAIN_BASE by srlv_test_domains. The default base is one of four slots of 57 domains,
+# chosen by the build folder, so that the suites of two build trees on one machine mostly keep apart.
+# Cyclone DDS Security grants domains 0 to 230 only; 0 is every command's default.
+string(SHA1 _srlv_build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${_srlv_build_hash}" 0 2 _srlv_build_hash)
+math(EXPR _srlv_domain_base "1 + (0x${_srlv_build_hash} % 4) * 57")
+set(SRLV_TEST_DOMAIN_BASE ${_srlv_domain_base} CACHE STRING "First DDS domain of the tests (1 to 230)")
+set_property(GLOBAL PROPERTY SRLV_NEXT_TEST_DOMAIN ${SRLV_TEST_DOMAIN_BASE})
+
+# srlv_next_domains(count out_var): the next `count` test domains, as SRLV_TEST_DOMAIN=FIRST[-LAST].
+function(srlv_next_domains count out_var)
+  get_property(first GLOBAL PROPERTY SRLV_NEXT_TEST_DOMAIN)
+  math(EXPR last "${first} + ${count} - 1")
+  if(last GREATER 230)
+    message(FATAL_ERROR "the tests need DDS domains ${first} to ${last}, beyond 230: lower SRLV_TEST_DOMAIN_BASE")
+  endif()
+  math(EXPR next "${last} + 1")
+  set_property(GLOBAL PROPERTY SRLV_NEXT_TEST_DOMAIN ${next})
+  if(count EQUAL 1)
+    set(${out_var} "SRLV_TEST_DOMAIN=${first}" PARENT_SCOPE)
+  else()
+    set(${out_var} "SRLV_TEST_DOMAIN=${first}-${last}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+# srlv_test_domains(test count): gives CTest test `test` `count` DDS domains of its own
+# (tests/support/srlv_test.py reads them).
+function(srlv_test_domains test count)
+  srlv_next_domains(${count} domains)
+  set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT "${domains}")
+endfunction()
+
+# srlv_add_test(name SOURCES ... DEPENDS ... LABELS ... [EXAMPLES] [DOMAINS n]): a GoogleTest program
+# registered with CTest. EXAMPLES: SRLV_EXAMPLES_DIR names examples/. DOMAINS: n DDS domains of its own
+# in SRLV_TEST_DOMAIN, shared by every test of the program (so its tests on DDS use distinct ones).
 function(srlv_add_test name)
-  cmake_parse_arguments(ARG "EXAMPLES" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "EXAMPLES" "DOMAINS" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} srlv_test_support GTest::gtest_main srlv_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(ARG_EXAMPLES)
     srlv_use_examples(${name})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
+  set(environment "")
+  if(ARG_DOMAINS)
+    srlv_next_domains(${ARG_DOMAINS} domains)
+    set(environment ENVIRONMENT "${domains}")
+  endif()
+  # LABELS last: gtest_discover_tests passes a list of labels on as separate words, of which the
+  # discovered tests get the first.
+  gtest_discover_tests(${name} PROPERTIES ${environment} LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
 endfunction()
 
 # srlv_add_benchmark(name SOURCES ... DEPENDS ... [EXAMPLES]): a Google Benchmark program, run by hand.

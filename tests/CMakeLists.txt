@@ -40,6 +40,7 @@ add_test(NAME cli_contract
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_contract_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_contract PROPERTIES LABELS cli)
+srlv_test_domains(cli_contract 1)  # srlv optimize --evaluators 2
 add_test(NAME cli_examples
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/examples_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli_examples PROPERTIES LABELS cli TIMEOUT 600)
@@ -70,13 +71,16 @@ if(SRLV_BUILD_BENCHMARKS)
 endif()
 
 # Integration: real coordinator and evaluator processes over Cyclone DDS on loopback.
+# srlv_test_domains gives each test on DDS as many domains of its own as it has runs that need one apart.
 add_test(NAME integration_dds_campaign
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_campaign_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_campaign PROPERTIES LABELS "integration;fault" TIMEOUT 600)
+srlv_test_domains(integration_dds_campaign 7)
 add_test(NAME integration_sweep
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(integration_sweep PROPERTIES LABELS "integration;cli" TIMEOUT 120)
+srlv_test_domains(integration_sweep 2)
 add_test(NAME integration_uncertainty
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/uncertainty_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(integration_uncertainty PROPERTIES LABELS "integration;cli" TIMEOUT 300)
@@ -84,11 +88,14 @@ add_test(NAME integration_dds_montecarlo
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_montecarlo_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_montecarlo PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+srlv_test_domains(integration_dds_montecarlo 2)
 add_test(NAME integration_dds_study
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_study_test.py $<TARGET_FILE:srlv>
                  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_study PROPERTIES LABELS "integration;fault" TIMEOUT 600)
-srlv_add_test(integration_dds_faults SOURCES integration/dds_faults_test.cpp DEPENDS srlv_coordinator LABELS "integration;fault")
+srlv_test_domains(integration_dds_study 4)
+srlv_add_test(integration_dds_faults SOURCES integration/dds_faults_test.cpp DEPENDS srlv_coordinator
+              LABELS "integration;fault" DOMAINS 1)
 target_compile_definitions(integration_dds_faults PRIVATE SRLV_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 
 # The service under attack (issue 14): a hostile participant (forged results, a fake problem, a
@@ -99,6 +106,7 @@ add_test(NAME integration_dds_hostile
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_hostile_test.py $<TARGET_FILE:srlv-coordinator>
                  $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_dds_hostile PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+srlv_test_domains(integration_dds_hostile 6)
 # DDS Security (issue 14): a secured campaign completes, an unauthenticated participant's forged
 # Results and fake Problem reach no one (the same attack without security does); srlv study, sweep
 # --reoptimize and montecarlo --evaluators secure their evaluator processes; bad folders and domains
@@ -107,17 +115,20 @@ add_test(NAME integration_dds_security
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/dds_security_test.py $<TARGET_FILE:srlv-coordinator>
                  $<TARGET_FILE:srlv-evaluator> $<TARGET_FILE:hostile_peer> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy $<TARGET_FILE:srlv>)
 set_tests_properties(integration_dds_security PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+srlv_test_domains(integration_dds_security 8)
 # Process lifecycle and data safety (issue 14): idle evaluator CPU, early errors, a stopped evaluator,
 # a full disk and --resume, a folder that disagrees with its checkpoint, configs that are not files.
 add_test(NAME integration_lifecycle
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/lifecycle_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples
                  ${PROJECT_SOURCE_DIR}/deploy ${PROJECT_SOURCE_DIR}/idl)
 set_tests_properties(integration_lifecycle PROPERTIES LABELS "integration;fault" TIMEOUT 300)
+srlv_test_domains(integration_lifecycle 12)  # the idle evaluator, 10 early errors, the stopped evaluator
 # Bounded memory (issue 14): 20 000 generations against a null evaluator, RSS within 4 MB after warm-up.
 add_test(NAME integration_memory
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/memory_test.py $<TARGET_FILE:srlv-coordinator>
                  $<TARGET_FILE:srlv-evaluator> ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration_memory PROPERTIES LABELS "integration;fault" TIMEOUT 450)
+srlv_test_domains(integration_memory 1)
 # A deterministic fuzz sample of the config reader (issue 14): exit 0 or 2, never a crash or a hang.
 add_test(NAME cli_config_fuzz
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_fuzz_test.py $<TARGET_FILE:srlv> ${PROJECT_SOURCE_DIR}/examples)

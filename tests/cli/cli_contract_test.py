@@ -4,15 +4,13 @@ exit status 2 and file:line:field for bad configs, and unknown commands refused.
 Usage: cli_contract_test.py SRLV EXAMPLES_DIR TEST_DATA_DIR"""
 import json, os, re, subprocess, sys, tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, next_domain
+
 srlv, examples, data = sys.argv[1:4]
-failures = []
 
 def run(*args):
     return subprocess.run([srlv, *args], capture_output=True, text=True, timeout=120)
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
 
 # vehicle --json: one JSON object with the fields of the contract.
 r = run('vehicle', '--config', os.path.join(examples, 'falcon9_ft_ses10.pbtxt'), '--json')
@@ -80,7 +78,7 @@ with tempfile.TemporaryDirectory() as out_dir:
 # optimize --out DIR: optimum.json with the contract's fields, optimum.pbtxt that simulate flies again.
 with tempfile.TemporaryDirectory() as out_dir:
     r = run('optimize', '--config', os.path.join(examples, 'reference_500kg_rp1.pbtxt'), '--out', out_dir,
-            '--generations', '3', '--seed', '2', '--evaluators', '2', '--quiet')
+            '--generations', '3', '--seed', '2', '--evaluators', '2', '--domain', str(next_domain()), '--quiet')
     check(r.returncode == 0, f'optimize exited {r.returncode}: {r.stderr[-300:]}')
     if r.returncode == 0:
         optimum = json.load(open(os.path.join(out_dir, 'optimum.json')))
@@ -155,7 +153,4 @@ check(r.returncode == 2 and 'no_such_file.pbtxt' in r.stderr, f'a missing file: 
 r = run('no-such-command', '--help')
 check(r.returncode == 2, f'an unknown command exited {r.returncode}, not 2')
 
-for f in failures:
-    print('FAIL:', f)
-print(f'{len(failures)} failure(s)')
-sys.exit(1 if failures else 0)
+exit_with_failures()

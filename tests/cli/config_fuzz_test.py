@@ -14,6 +14,9 @@ an internal error (exit 1). Besides:
 Usage: config_fuzz_test.py SRLV EXAMPLES_DIR [RUNS] [SEED]   (the full sweep: scripts/fuzz-config.sh)"""
 import concurrent.futures, json, os, random, re, subprocess, sys, tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures
+
 srlv, examples = sys.argv[1:3]
 runs = int(sys.argv[3]) if len(sys.argv) > 3 else 240
 rng = random.Random(int(sys.argv[4]) if len(sys.argv) > 4 else 14)
@@ -161,15 +164,11 @@ def run(case):
     except subprocess.TimeoutExpired:
         return case, 'hang', '', ''
 
-failures = []
 statuses = {}
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
     for case, status, out, err in pool.map(run, cases):
         statuses[status] = statuses.get(status, 0) + 1
         for problem in problems(case, status, out, err):
-            failures.append(f'case {case[0]} ({case[1]}; srlv {" ".join(case[3])}; {case[2]}): {problem}')
+            check(False, f'case {case[0]} ({case[1]}; srlv {" ".join(case[3])}; {case[2]}): {problem}')
 print(f'{len(cases)} runs, exit statuses {statuses}')
-for f in failures:
-    print('FAIL:', f)
-print(f'{len(failures)} failure(s)')
-sys.exit(1 if failures else 0)
+exit_with_failures()

@@ -8,17 +8,14 @@
 Usage: examples_test.py SRLV EXAMPLES_DIR"""
 import json, os, re, subprocess, sys, tempfile, time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures
+
 srlv, examples = sys.argv[1:3]
-failures = []
 
 
 def run(*args, timeout=600):
     return subprocess.run([srlv, *args], capture_output=True, text=True, timeout=timeout)
-
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
 
 
 def target_of(config_text):
@@ -86,7 +83,4 @@ with tempfile.TemporaryDirectory() as out_dir:
     check(not os.path.exists(os.path.join(out_dir, 'run', 'generations.csv')), 'no boostback time: the campaign started anyway')
     check(time.monotonic() - started < 10, 'no boostback time: refused only after a campaign')
 
-for f in failures:
-    print('FAIL', f)
-print(f'{0 if failures else 1} passed, {1 if failures else 0} failed')
-sys.exit(1 if failures else 0)
+exit_with_failures()

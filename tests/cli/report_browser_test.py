@@ -36,14 +36,10 @@ import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from srlv_test import check, exit_with_failures
+
 srlv, examples, artifacts = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
 
 
 def run(*args, ok=(0,)):
@@ -367,6 +363,4 @@ try:
 finally:
     shutil.rmtree(work, ignore_errors=True)
 
-if failures:
-    sys.exit(f"{len(failures)} failures")
-print("report browser test: passed")
+exit_with_failures(passed="report browser test: passed")

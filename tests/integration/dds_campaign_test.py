@@ -4,9 +4,10 @@ a campaign served by evaluator processes gives the same optimum as one on thread
 number of evaluators, and survives the kill -9 of an evaluator with an identical result; no process
 is left behind. Each run uses its own DDS domain and the loopback-only config of deploy/.
 Usage: dds_campaign_test.py SRLV EXAMPLES_DIR DEPLOY_DIR"""
-import json, os, random, re, signal, subprocess, sys, tempfile, time
+import json, os, re, signal, subprocess, sys, tempfile, time
 
-from dds_support import check, exit_with_failures, loopback_env
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, loopback_env, next_domain
 
 srlv, examples, deploy = sys.argv[1:4]
 env = loopback_env(deploy)
@@ -42,7 +43,7 @@ def finish(name, out, p):
     return json.load(open(os.path.join(out, 'optimum.json'))) if p.returncode == 0 else None
 
 def campaign(name, evaluators, kill_at_generation=None):
-    out, p = start(name, evaluators, str(random.randint(20, 220)))
+    out, p = start(name, evaluators, str(next_domain()))
     killed = None
     if kill_at_generation is not None:
         deadline = time.time() + 120
@@ -58,7 +59,7 @@ def campaign(name, evaluators, kill_at_generation=None):
 def killed_and_resumed(name, evaluators):
     """kill -9 of the coordinator mid-campaign, then --resume: the same optimum as undisturbed."""
     out = os.path.join(work, name)
-    domain = str(random.randint(20, 220))
+    domain = str(next_domain())
     args = ['--config', problem, '--evaluators', str(evaluators), '--domain', domain, '--quiet']
     p = subprocess.Popen([srlv, 'optimize', '--out', out] + args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
@@ -79,7 +80,7 @@ def killed_and_resumed(name, evaluators):
 
 threads = campaign('threads', 0)
 # Two campaigns at once on one domain: each sees only its own candidates and results.
-shared = str(random.randint(20, 220))
+shared = str(next_domain())
 (out1, p1), (out2, p2) = start('one-evaluator', 1, shared), start('two-evaluators', 2, shared)
 one, two = finish('one-evaluator', out1, p1), finish('two-evaluators', out2, p2)
 
@@ -87,7 +88,7 @@ one, two = finish('one-evaluator', out1, p1), finish('two-evaluators', out2, p2)
 monitor = os.path.join(os.path.dirname(srlv), 'srlv-monitor')
 longer = os.path.join(work, 'longer.pbtxt')
 open(longer, 'w').write(config.replace('generations: 60', 'generations: 4000'))  # stopped once the monitor has seen it
-watched_domain = str(random.randint(20, 220))
+watched_domain = str(next_domain())
 out_w, p_w = start('watched', 2, watched_domain, longer)
 deadline = time.time() + 60
 while generations_written(out_w) < 5 and p_w.poll() is None and time.time() < deadline:
@@ -109,7 +110,7 @@ resumed = killed_and_resumed('killed-coordinator', 2)
 # One evaluator process serving two campaigns of srlv-coordinator, each in its own partition.
 coordinator = os.path.join(os.path.dirname(srlv), 'srlv-coordinator')
 evaluator = os.path.join(os.path.dirname(srlv), 'srlv-evaluator')
-multi_domain = str(random.randint(20, 220))
+multi_domain = str(next_domain())
 coordinators = [subprocess.Popen([coordinator, '--config', problem, '--out', os.path.join(work, c), '--campaign', c,
                                   '--domain', multi_domain, '--quiet'], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
                 for c in ('multi-a', 'multi-b')]

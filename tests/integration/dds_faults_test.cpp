@@ -1,14 +1,16 @@
-// Fault injection over real Cyclone DDS (two participants in this process, loopback config, a
-// test-unique domain): a peer that answers the coordinator's assignments with strays (another
-// campaign, another batch, a candidate not in the chunk, another problem hash, another owner nonce),
-// duplicates and non-finite values before the true result. The coordinator drops all of them and
-// returns the true fitness, in order.
+// Fault injection over real Cyclone DDS (two participants in this process, loopback config, the
+// test's own domain, SRLV_TEST_DOMAIN from tests/CMakeLists.txt): a peer that answers the
+// coordinator's assignments with strays (another campaign, another batch, a candidate not in the
+// chunk, another problem hash, another owner nonce), duplicates and non-finite values before the true
+// result. The coordinator drops all of them and returns the true fitness, in order.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "bus.hpp"
@@ -17,9 +19,16 @@
 namespace srlv::coordinator {
 namespace {
 
+// The first domain of SRLV_TEST_DOMAIN (FIRST or FIRST-LAST), which CTest sets for this test alone.
+int test_domain() {
+  const char* value = std::getenv("SRLV_TEST_DOMAIN");
+  if (value == nullptr || *value == '\0') throw std::runtime_error("SRLV_TEST_DOMAIN is not set: run it through ctest");
+  return std::stoi(value);
+}
+
 TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
   setenv("CYCLONEDDS_URI", "file://" SRLV_DEPLOY_DIR "/cyclonedds/loopback.xml", 1);
-  const int domain = 20 + static_cast<int>(getpid() % 200);
+  const int domain = test_domain();
   const std::string campaign = "faults-" + std::to_string(getpid());
   wire::Bus coordinator_bus(domain, campaign, wire::Role::coordinator);
   const std::string id = "faulty:1";

@@ -16,21 +16,14 @@ hostile participant (hostile_peer) on the campaign's partition.
 - a second srlv-coordinator with the same --campaign id as a live one exits 2 within seconds, and
   the first campaign still ends normally.
 Usage: dds_hostile_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR"""
-import json, os, random, re, subprocess, sys, tempfile, time
+import json, os, re, subprocess, sys, tempfile, time
 
-from dds_support import check, communicate_or_kill, exit_with_failures, loopback_env
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, communicate_or_kill, exit_with_failures, loopback_env, next_domain
 
 coordinator, evaluator, hostile, examples, deploy = sys.argv[1:6]
 env = loopback_env(deploy)
 work = tempfile.mkdtemp(prefix='dds-hostile-')
-used_domains = set()
-
-def domain():
-    while True:
-        d = random.randint(20, 220)
-        if d not in used_domains:
-            used_domains.add(d)
-            return str(d)
 
 DEADLINE_S = 1.0
 base = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
@@ -50,7 +43,7 @@ def popen(args):
 
 def run(name, attack=None, attack_first=False, capacity='4'):
     """A campaign of srlv-coordinator with one srlv-evaluator, and optionally a hostile peer."""
-    d, campaign, out = domain(), f'{name}-{os.getpid()}', os.path.join(work, name)
+    d, campaign, out = str(next_domain()), f'{name}-{os.getpid()}', os.path.join(work, name)
     peer = None
     if attack:
         peer = popen([hostile, attack, '--domain', d, '--campaign', campaign, '--seconds', '120', '--capacity', capacity,
@@ -106,7 +99,7 @@ check('answered with an error' in c_log, 'the coordinator did not trip the faili
 # The first runs 600 generations, so that it is still running whatever the machine's load.
 longer = os.path.join(work, 'longer.pbtxt')
 open(longer, 'w').write(base.replace('generations: 80', 'generations: 600'))
-d, campaign = domain(), f'shared-{os.getpid()}'
+d, campaign = str(next_domain()), f'shared-{os.getpid()}'
 first = popen([coordinator, '--config', longer, '--out', os.path.join(work, 'first'), '--campaign', campaign, '--domain', d, '--quiet'])
 e = popen([evaluator, '--campaign', campaign, '--domain', d, '--threads', '1'])
 wait_until = time.time() + 60

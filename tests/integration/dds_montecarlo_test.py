@@ -5,15 +5,13 @@ process, with 1 and with 2 srlv-evaluator processes over real Cyclone DDS on loo
 the thread run; sample i depends on the seed and i alone, and the evaluators run the same sample
 evaluation). Each run on its own DDS domain.
 Usage: dds_montecarlo_test.py SRLV EXAMPLES_DIR DEPLOY_DIR"""
-import json, os, random, subprocess, sys, tempfile
+import json, os, subprocess, sys, tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, loopback_env, next_domain
 
 srlv, examples, deploy = sys.argv[1:4]
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
-failures = []
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+env = loopback_env(deploy)
 
 cost_factors = '''
 sensitivity {
@@ -28,7 +26,7 @@ sensitivity {
   cer_errors: true
 }
 '''
-domains = random.sample(range(20, 220), 2)
+domains = [next_domain(), next_domain()]
 with tempfile.TemporaryDirectory() as out:
     design = os.path.join(out, 'design.pbtxt')
     open(design, 'w').write(open(os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')).read() + cost_factors)
@@ -54,7 +52,4 @@ with tempfile.TemporaryDirectory() as out:
                 check(got[key] == reference[key], f'{name}: {key} {got[key]} against threads {reference[key]}')
             check(got_samples == samples, f'{name}: samples.csv differs from the thread run')
 
-if failures:
-    print('\n'.join(failures))
-    sys.exit(1)
-print('dds montecarlo: threads, 1 and 2 evaluator processes agree')
+exit_with_failures(passed='dds montecarlo: threads, 1 and 2 evaluator processes agree')

@@ -23,9 +23,10 @@ without credentials (hostile_peer blind) that sends a fake Problem and forged Re
   with --security (Cyclone's governance parser refuses a domain id above 230) for every executable
   (srlv's commands, srlv-coordinator, srlv-evaluator, srlv-monitor).
 Usage: dds_security_test.py SRLV_COORDINATOR SRLV_EVALUATOR HOSTILE_PEER EXAMPLES_DIR DEPLOY_DIR SRLV"""
-import csv, json, os, random, re, subprocess, sys, tempfile, time
+import csv, json, os, re, subprocess, sys, tempfile, time
 
-from dds_support import check, communicate_or_kill, exit_with_failures, loopback_env
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, communicate_or_kill, exit_with_failures, loopback_env, next_domain
 
 coordinator, evaluator, hostile, examples, deploy, srlv = sys.argv[1:7]
 env = loopback_env(deploy)
@@ -42,7 +43,6 @@ problem = os.path.join(work, 'problem.pbtxt')
 open(problem, 'w').write(base)
 fake = os.path.join(work, 'fake.pbtxt')
 open(fake, 'w').write(re.sub(r'payload_mass_kg: *[0-9.eE+-]+', 'payload_mass_kg: 5000', base))
-domains = random.sample(range(20, 220), 8)
 
 def generations_written(out):
     try:
@@ -51,7 +51,7 @@ def generations_written(out):
         return 0
 
 def run(name, secured, attacked):
-    d, campaign, out = str(domains.pop()), f'{name}-{os.getpid()}', os.path.join(work, name)
+    d, campaign, out = str(next_domain()), f'{name}-{os.getpid()}', os.path.join(work, name)
     sec = ['--security', security] if secured else []
     c = subprocess.Popen([coordinator, '--config', problem, '--out', out, '--campaign', campaign, '--domain', d, '--quiet'] + sec, env=env,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -138,7 +138,8 @@ def ranking(out):
 study_runs = {}
 for name, sec in [('study-secured', ['--security', security]), ('study-open', [])]:
     out = os.path.join(work, name)
-    r, children = run_watching([srlv, 'study', '--config', study, '--out', out, '--evaluators', '2', '--domain', str(domains.pop()), '--quiet'] + sec)
+    r, children = run_watching([srlv, 'study', '--config', study, '--out', out, '--evaluators', '2',
+                                '--domain', str(next_domain()), '--quiet'] + sec)
     check(r.returncode == 0, f'{name}: exit {r.returncode}: {r.stderr[-400:]}')
     if sec:
         all_secured(name, children, 2)
@@ -149,14 +150,15 @@ check(study_runs['study-secured'] == study_runs['study-open'], f'the secured stu
 # srlv sweep --reoptimize --security: two points and the twin, re-optimised over 1 secured evaluator.
 out = os.path.join(work, 'sweep-secured')
 r, children = run_watching([srlv, 'sweep', '--config', os.path.join(work, 'study_base.pbtxt'), '--out', out, '--reoptimize', '--values', '2,10',
-                            '--evaluators', '1', '--domain', str(domains.pop()), '--quiet', '--security', security])
+                            '--evaluators', '1', '--domain', str(next_domain()), '--quiet', '--security', security])
 check(r.returncode == 0 and os.path.exists(os.path.join(out, 'sweep.json')), f'sweep --reoptimize --security: exit {r.returncode}: {r.stderr[-400:]}')
 all_secured('sweep --reoptimize --security', children, 1)
 
 # srlv montecarlo --evaluators --security: the samples of the threads (sample i depends on the seed and i alone).
 design = os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')
 mc = {}
-for name, extra in [('mc-threads', ['--threads', '1']), ('mc-secured', ['--evaluators', '1', '--domain', str(domains.pop()), '--security', security])]:
+for name, extra in [('mc-threads', ['--threads', '1']),
+                    ('mc-secured', ['--evaluators', '1', '--domain', str(next_domain()), '--security', security])]:
     out = os.path.join(work, name)
     r, children = run_watching([srlv, 'montecarlo', '--config', design, '--samples', '40', '--seed', '5', '--out', out] + extra)
     check(r.returncode == 0, f'{name}: exit {r.returncode}: {r.stderr[-400:]}')
@@ -174,7 +176,7 @@ def as_role(role, identity):
         shutil.copy(os.path.join(security, identity + suffix), os.path.join(folder, role + suffix))
     return folder
 monitor = os.path.join(os.path.dirname(evaluator), 'srlv-monitor')
-role_domain = domains.pop()
+role_domain = next_domain()
 r = subprocess.run([monitor, '--once', '--domain', str(role_domain), '--security', security], env=env, capture_output=True, text=True, timeout=60)
 check(r.returncode == 0, f'the secured monitor: exit {r.returncode}, {r.stderr[-300:]!r}')
 for args, who in [([coordinator, '--config', problem, '--out', os.path.join(work, 'forged-coordinator'), '--campaign', 'forged', '--quiet',

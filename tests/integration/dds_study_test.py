@@ -4,9 +4,10 @@ expendable) with tiny budgets over 2 evaluator processes on loopback DDS gives t
 on threads; killed (-9) mid-way and resumed it gives it again, and leaves no evaluator behind; the
 reusable rows name their expendable counterparts; bad overrides are refused with file:line: path.
 Each run on its own DDS domain. Usage: dds_study_test.py SRLV EXAMPLES_DIR DEPLOY_DIR"""
-import csv, json, os, random, re, signal, subprocess, sys, tempfile, time
+import csv, json, os, re, signal, subprocess, sys, tempfile, time
 
-from dds_support import check, exit_with_failures, loopback_env
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, loopback_env, next_domain
 
 srlv, examples, deploy = sys.argv[1:4]
 env = loopback_env(deploy)
@@ -28,7 +29,8 @@ axis { name: "reuse" level { name: "rtls" } level { name: "exp" set { path: "reu
 
 def run(name, evaluators, *extra):
     out = os.path.join(work, name)
-    args = [srlv, 'study', '--config', study, '--evaluators', str(evaluators), '--domain', str(random.randint(20, 220)), '--quiet', *extra]
+    args = [srlv, 'study', '--config', study, '--evaluators', str(evaluators), '--domain', str(next_domain()),
+            '--quiet', *extra]
     return out, (args + ['--out', out] if '--resume' not in extra else args)
 
 def table(out):

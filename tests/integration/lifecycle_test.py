@@ -14,15 +14,15 @@ domain over loopback:
 - a config that is /dev/zero, a FIFO or over 16 MB, and --threads 100000, exit 2 within seconds;
 - progress into a pipe is whole lines (no carriage returns); srlv --version names version and commit.
 Usage: lifecycle_test.py SRLV EXAMPLES_DIR DEPLOY_DIR IDL_DIR"""
-import json, os, random, re, resource, signal, subprocess, sys, tempfile, time
+import json, os, re, resource, signal, subprocess, sys, tempfile, time
 
-from dds_support import check, exit_with_failures, loopback_env
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, loopback_env, next_domain
 
 srlv, examples, deploy, idl = sys.argv[1:5]
 bindir = os.path.dirname(srlv)
 env = loopback_env(deploy)
 work = tempfile.mkdtemp(prefix='lifecycle-')
-domains = iter(random.sample(range(20, 220), 20))
 
 def children_of(pid):
     r = subprocess.run(['pgrep', '-P', str(pid)], capture_output=True, text=True)
@@ -33,7 +33,8 @@ def cpu_ticks(pid):
     return int(fields[11]) + int(fields[12])  # utime + stime
 
 # The idle evaluator, measured while the other checks run.
-idle = subprocess.Popen([os.path.join(bindir, 'srlv-evaluator'), '--campaign', f'idle-{os.getpid()}', '--domain', str(next(domains))],
+idle = subprocess.Popen([os.path.join(bindir, 'srlv-evaluator'), '--campaign', f'idle-{os.getpid()}',
+                         '--domain', str(next_domain())],
                         env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 time.sleep(1.0)
 idle_t0, idle_ticks0 = time.time(), cpu_ticks(idle.pid)
@@ -66,8 +67,9 @@ reference = optimum(ref_out)
 bad = os.path.join(work, 'bad.pbtxt')
 open(bad, 'w').write(base.replace('result_deadline_s: 1 ', 'result_deadline_s: -1 '))
 for k in range(10):
-    p = subprocess.Popen([srlv, 'optimize', '--config', bad, '--out', os.path.join(work, f'bad{k}'), '--evaluators', '2', '--domain',
-                          str(random.randint(20, 220)), '--quiet'], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen([srlv, 'optimize', '--config', bad, '--out', os.path.join(work, f'bad{k}'),
+                          '--evaluators', '2', '--domain', str(next_domain()), '--quiet'],
+                         env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         _, err = p.communicate(timeout=20)
         check(p.returncode == 2 and 'result_deadline_s' in err, f'early config error, run {k}: exit {p.returncode}: {err[-200:]}')
@@ -83,7 +85,8 @@ long_out, r, _ = optimize('threads-long', '--evaluators', '0', '--generations', 
 check(r.returncode == 0, f'the long threads run exited {r.returncode}: {r.stderr[-300:]}')
 long_reference = optimum(long_out)
 stopped_out = os.path.join(work, 'stopped')
-p = subprocess.Popen([srlv, 'optimize', '--config', problem, '--out', stopped_out, '--evaluators', '2', '--domain', str(next(domains)), '--quiet',
+p = subprocess.Popen([srlv, 'optimize', '--config', problem, '--out', stopped_out, '--evaluators', '2',
+                      '--domain', str(next_domain()), '--quiet',
                       '--generations', '300'], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 deadline = time.time() + 60
 while (not os.path.exists(os.path.join(stopped_out, 'generations.csv')) or len(children_of(p.pid)) < 2) and time.time() < deadline:

@@ -8,14 +8,17 @@ The bound: before the fix the coordinator grew by 25 kB per generation (6 to 76 
 generations: every candidate was a DDS instance of its own), which is 450 MB over this run; a
 bounded process moves by page-granular noise (tens of kB here).
 Usage: memory_test.py SRLV_COORDINATOR SRLV_EVALUATOR EXAMPLES_DIR DEPLOY_DIR"""
-import os, random, re, shutil, subprocess, sys, tempfile, time
+import os, re, shutil, subprocess, sys, tempfile, time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, loopback_env, next_domain
 
 coordinator, evaluator, examples, deploy = sys.argv[1:5]
 GENERATIONS, POPULATION, WARM_UP, TAIL, BOUND_KB = 20000, 16, 2000, 500, 4096
-env = dict(os.environ, CYCLONEDDS_URI='file://' + os.path.join(deploy, 'cyclonedds', 'loopback.xml'))
+env = loopback_env(deploy)
 # tmpfs where there is one: the run writes and fsyncs its checkpoint every generation.
 work = tempfile.mkdtemp(prefix='memory-', dir='/dev/shm' if os.path.isdir('/dev/shm') else None)
-domain = str(random.randint(20, 220))
+domain = str(next_domain())
 campaign = f'memory-{os.getpid()}'
 
 text = open(os.path.join(examples, 'reference_500kg_rp1.pbtxt')).read()
@@ -62,23 +65,17 @@ if co.poll() is None:
 _, stderr = co.communicate()
 ev.terminate()
 ev.wait(10)
-failures = []
-if co.returncode != 0:
-    failures.append(f'the coordinator exited {co.returncode}: {stderr[-2000:]}')
-elif not os.path.isfile(os.path.join(out, 'optimum.json')):
-    failures.append('no optimum.json: the results were not written')
+check(co.returncode == 0, f'the coordinator exited {co.returncode}: {stderr[-2000:]}')
+if co.returncode == 0:
+    check(os.path.isfile(os.path.join(out, 'optimum.json')), 'no optimum.json: the results were not written')
 warm = [s for s in samples if s[0] >= WARM_UP]
-if len(warm) < 10:
-    failures.append(f'too few samples after the warm-up ({len(warm)}) to judge the memory')
-else:
+check(len(warm) >= 10, f'too few samples after the warm-up ({len(warm)}) to judge the memory')
+if len(warm) >= 10:
     for name, k in (('coordinator', 1), ('evaluator', 2)):
         growth = max(s[k] for s in warm) - warm[0][k]
         print(f'{name}: {warm[0][k]} kB at generation {warm[0][0]}, at most {warm[0][k] + growth} kB up to generation {warm[-1][0]} '
               f'(+{growth} kB; bound {BOUND_KB} kB)')
-        if growth > BOUND_KB:
-            failures.append(f'{name} RSS grew by {growth} kB after the warm-up (bound {BOUND_KB} kB)')
+        check(growth <= BOUND_KB, f'{name} RSS grew by {growth} kB after the warm-up (bound {BOUND_KB} kB)')
 print(f'{generation()} generations in {time.time() - started:.1f} s')
 shutil.rmtree(work, ignore_errors=True)
-for f in failures:
-    print('FAIL:', f)
-sys.exit(1 if failures else 0)
+exit_with_failures()

@@ -5,14 +5,12 @@ own cost parameters, the break-even from the reuses series, and an expendable de
 its file:line:field (exit 2); --reoptimize as a study over 2 evaluator processes, each point's
 price the one `srlv cost` gives the same vehicle there.
 Usage: sweep_test.py SRLV EXAMPLES_DIR"""
-import json, os, random, re, subprocess, sys, tempfile
+import json, os, re, subprocess, sys, tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures, next_domain
 
 srlv, examples = sys.argv[1:3]
-failures = []
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
 
 design = os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')
 with tempfile.TemporaryDirectory() as out:
@@ -80,7 +78,8 @@ with tempfile.TemporaryDirectory() as out:
                                                 ('cost.learning_factor', [0.85, 0.9], 'learning_factor', 4)]:  # a twin per point
         sweep_dir = os.path.join(out, field)
         args = [srlv, 'sweep', '--config', problem, '--out', sweep_dir, '--reoptimize', '--parameter', parameter,
-                '--values', ','.join(map(str, values)), '--evaluators', '2', '--domain', str(random.randint(20, 220)), '--quiet', '--json']
+                '--values', ','.join(map(str, values)), '--evaluators', '2', '--domain', str(next_domain()),
+                '--quiet', '--json']
         r = subprocess.run(args, capture_output=True, text=True, timeout=300)
         check(r.returncode == 0, f'--reoptimize {parameter}: exit {r.returncode}: {r.stderr[-500:]}')
         if r.returncode != 0:
@@ -115,7 +114,4 @@ with tempfile.TemporaryDirectory() as out:
         r = subprocess.run([srlv, 'sweep', '--config', problem, '--out', os.path.join(out, 'bad'), *bad], capture_output=True, text=True, timeout=60)
         check(r.returncode == 2 and re.search(pattern, r.stderr), f'{bad}: exit {r.returncode}, {r.stderr!r}')
 
-for f in failures:
-    print('FAIL', f)
-print(f'{0 if failures else 1} passed, {1 if failures else 0} failed')
-sys.exit(1 if failures else 0)
+exit_with_failures()

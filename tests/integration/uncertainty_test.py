@@ -15,12 +15,10 @@ uniform draws inside their ranges.
 Usage: uncertainty_test.py SRLV EXAMPLES_DIR"""
 import csv, json, math, os, re, subprocess, sys, tempfile
 
-srlv, examples = sys.argv[1:3]
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'support'))
+from srlv_test import check, exit_with_failures
 
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+srlv, examples = sys.argv[1:3]
 
 def close(a, b, rel):
     return abs(a - b) <= rel * max(abs(a), abs(b), 1e-300)
@@ -159,7 +157,4 @@ with tempfile.TemporaryDirectory() as out:
     for f in ['samples.csv', 'price_per_flight_histogram.png', 'price_per_flight_histogram.svg', 'convergence.png', 'convergence.svg']:
         check(os.path.exists(os.path.join(d1, f)), f'no {f}')
 
-if failures:
-    print('\n'.join(failures))
-    sys.exit(1)
-print('uncertainty: all checks passed')
+exit_with_failures(passed='uncertainty: all checks passed')
