@@ -3,7 +3,7 @@
 # sudo). Safe to run again: apt-get skips what is installed.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   libeigen3-dev libsundials-dev
   cyclonedds-dev cyclonedds-tools
   libprotobuf-dev protobuf-compiler

@@ -23,7 +23,7 @@ srlv_add_test(unit_trajectory SOURCES unit/trajectory/trajectory_test.cpp DEPEND
 srlv_add_test(unit_ascent SOURCES unit/trajectory/ascent_test.cpp DEPENDS srlv_validation srlv_problem LABELS unit)
 srlv_add_test(unit_descent SOURCES unit/trajectory/descent_test.cpp DEPENDS srlv_validation LABELS unit)
 srlv_add_test(unit_optimization SOURCES unit/optimization/optimization_test.cpp DEPENDS srlv_optimization LABELS unit)
-srlv_add_test(unit_problem SOURCES unit/problem/problem_test.cpp DEPENDS srlv_problem LABELS unit EXAMPLES)
+srlv_add_test(unit_problem SOURCES unit/problem/problem_test.cpp unit/problem/evaluate_test.cpp DEPENDS srlv_problem LABELS unit EXAMPLES)
 srlv_add_test(unit_reuse_problem SOURCES unit/problem/reuse_problem_test.cpp DEPENDS srlv_problem LABELS unit)
 srlv_add_test(unit_config_number SOURCES unit/study/config_number_test.cpp DEPENDS srlv_study LABELS unit)
 srlv_add_test(unit_study_plan SOURCES unit/study/study_plan_test.cpp DEPENDS srlv_study LABELS unit)

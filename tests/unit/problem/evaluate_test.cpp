@@ -1,0 +1,139 @@
+// The one evaluation pipeline (common/problem/evaluate.hpp): a candidate's vector applied to the
+// inputs read once equals the config with the vector fixed, read by the readers (the reference the
+// optimiser's shortcut must reproduce), and the design rules of a fixed design hold for candidates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "srlv/problem/design_space.hpp"
+#include "srlv/problem/evaluate.hpp"
+#include "srlv/problem/launcher_problem.hpp"
+#include "srlv/vehicle/design_rules.hpp"
+
+#ifndef SRLV_EXAMPLES_DIR
+#error "SRLV_EXAMPLES_DIR must name the examples folder"
+#endif
+
+namespace srlv::problem {
+namespace {
+
+std::unique_ptr<config::Document> example(const std::string& name) {
+  const std::string path = std::string(SRLV_EXAMPLES_DIR) + "/" + name;
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return config::Document::parse(text.str(), path);
+}
+
+// A vector at `at` of every range (0: the lower bounds, 1: the upper).
+std::vector<double> at_fraction(const DesignSpace& space, double at) {
+  std::vector<double> x;
+  for (std::size_t i = 0; i < space.size(); ++i)
+    x.push_back(space.bounds().lower[i] + at * (space.bounds().upper[i] - space.bounds().lower[i]));
+  return x;
+}
+
+void expect_same_stage(const StageDesign& a, const StageDesign& b) {
+  EXPECT_EQ(a.chamber_pressure_Pa, b.chamber_pressure_Pa);
+  EXPECT_EQ(a.exit_pressure_Pa, b.exit_pressure_Pa);
+  EXPECT_EQ(a.diameter_m, b.diameter_m);
+  EXPECT_EQ(a.exit_diameter_m, b.exit_diameter_m);
+  EXPECT_EQ(a.burn_time_s, b.burn_time_s);
+  EXPECT_EQ(a.coast_time_s, b.coast_time_s);
+  EXPECT_EQ(a.mixture_ratio, b.mixture_ratio);
+  EXPECT_EQ(a.engines, b.engines);
+}
+
+TEST(DesignSpaceApply, EqualsReadingTheConfigWithTheVectorFixed) {
+  // The reference problem in the coupled mode (every stage and return parameter free): for vectors
+  // across the ranges, the shortcut and the readers give the same inputs, bit for bit.
+  auto doc = example("reference_500kg_rp1.pbtxt");
+  const auto inputs = read_problem_inputs(*doc, InputsOf::problem);
+  const DesignSpace space(*doc, Scope::everything);
+  ASSERT_EQ(space.size(), 26u);  // 21 of the vehicle and ascent (Table 6.4), 5 of the return
+  for (const double at : {0.1, 0.5, 0.9}) {
+    const auto x = at_fraction(space, at);
+    auto applied = inputs.design;
+    space.apply(x, applied.vehicle, applied.flight, applied.diameter_of_stage_below);
+    const auto filled = config::Document::from_config(space.fill(doc->config(), x), doc->file_name());
+    const auto read = read_problem_inputs(*filled, InputsOf::problem);  // nothing free is left: every value as given
+    ASSERT_EQ(applied.vehicle.stages.size(), read.design.vehicle.stages.size());
+    for (std::size_t k = 0; k < applied.vehicle.stages.size(); ++k) expect_same_stage(applied.vehicle.stages[k], read.design.vehicle.stages[k]);
+    EXPECT_EQ(applied.flight.mission.pitch_deg, read.design.flight.mission.pitch_deg);
+    const auto& p = applied.flight.plan;
+    const auto& q = read.design.flight.plan;
+    EXPECT_EQ(p.boostback_time_s, q.boostback_time_s);
+    EXPECT_EQ(p.boostback_pitch_rad, q.boostback_pitch_rad);
+    EXPECT_EQ(p.yaw_rad, q.yaw_rad);
+    EXPECT_EQ(p.reentry_start_altitude_m, q.reentry_start_altitude_m);
+    EXPECT_EQ(p.reentry_end_altitude_m, q.reentry_end_altitude_m);
+    EXPECT_EQ(p.solve_landing_burn_start, q.solve_landing_burn_start);
+    EXPECT_FALSE(p.solve_landing_burn_start);  // fixed by the vector: flown as given
+    EXPECT_EQ(p.landing_burn_start_altitude_m, q.landing_burn_start_altitude_m);
+  }
+}
+
+TEST(DesignSpaceApply, AnUpperStageWithoutItsOwnDiameterTakesTheStageBelows) {
+  // DESIGN.md: an upper stage without stage_diameter_m has the diameter of the stage below.
+  auto doc = example("reference_500kg_rp1.pbtxt");
+  auto config = doc->config();
+  config.mutable_stage(1)->clear_stage_diameter_m();
+  const auto tied = config::Document::from_config(config, doc->file_name());
+  const auto inputs = read_problem_inputs(*tied, InputsOf::problem, FlightInputsOf::ascent);
+  const DesignSpace space(*tied, Scope::vehicle_and_ascent);
+  ASSERT_EQ(space.size(), 20u);  // one diameter for the vehicle
+  auto applied = inputs.design;
+  space.apply(at_fraction(space, 0.25), applied.vehicle, applied.flight, applied.diameter_of_stage_below);
+  EXPECT_EQ(applied.vehicle.stages[0].diameter_m, 1.375);  // 1 + 0.25 (2.5 - 1), Table 6.4's range
+  EXPECT_EQ(applied.vehicle.stages[1].diameter_m, 1.375);
+}
+
+TEST(DesignRules, NineNozzlesPackWithinTheStageOrTheCandidateIsInfeasible) {
+  // launcher_elements.hpp: nine nozzles take 3.61 exit diameters (Falcon 9's octaweb, 8 around 1), so
+  // on a 1.8 m stage 0.49 m nozzles fit (1.769 m) and 0.5 m ones do not (1.805 m).
+  VehicleDesign design;
+  design.stages.push_back({.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 9, .diameter_m = 1.8, .exit_diameter_m = 0.49});
+  EXPECT_FALSE(design_rule_fault(design));
+  design.stages[0].exit_diameter_m = 0.5;
+  const auto fault = design_rule_fault(design);
+  ASSERT_TRUE(fault);
+  EXPECT_EQ(fault->stage, 0);
+  EXPECT_EQ(fault->field, "exit_diameter_m");
+  EXPECT_EQ(to_string(*fault).rfind("stage[1].exit_diameter_m: 9 nozzles of 0.5 m do not pack", 0), 0u);
+}
+
+TEST(LauncherProblem, ACandidateBreakingADesignRuleIsInfeasibleWithItsReason) {
+  // Eq. 6.1: an infeasible vehicle scores 1e6. Nine 2 m nozzles on a 1 m first stage (the lower and
+  // upper bounds of Table 6.4) cannot pack.
+  const auto doc = example("reference_500kg_rp1.pbtxt");
+  const LauncherProblem problem(*doc, launcher_settings_of(*doc));
+  auto x = at_fraction(problem.space(), 0.0);
+  const auto& names = problem.space().names();
+  x[static_cast<std::size_t>(std::find(names.begin(), names.end(), "stage[1].exit_diameter_m") - names.begin())] = 2.0;
+  const auto e = problem.evaluate(x);
+  EXPECT_EQ(e.fitness_case, FitnessCase::infeasible_vehicle);
+  EXPECT_EQ(e.fitness.objectives.front(), 1e6);
+  EXPECT_NE(e.reason.find("do not pack within the stage diameter 1 m"), std::string::npos) << e.reason;
+}
+
+TEST(Evaluate, AFixedDesignIsPricedAndFlownWithItsReturn) {
+  // The SES-10 example (Table 4.1), a reusable Falcon 9 FT: built, priced in the config's currency,
+  // flown to orbit and its first stage back (the return is flown whenever the design is reusable).
+  const auto doc = example("falcon9_ft_ses10.pbtxt");
+  const auto inputs = read_problem_inputs(*doc, InputsOf::fixed_design);
+  const auto e = evaluate(inputs, {.flights = Flights::ascent_and_return});
+  ASSERT_TRUE(e.built()) << e.infeasible_reason;
+  EXPECT_GT(e.price_per_flight, 0);
+  EXPECT_EQ(e.price_per_flight, inputs.models.money.from_keur2015(e.cost->price_per_flight));  // k USD 2018, not k EUR 2015
+  EXPECT_NE(e.price_per_flight, e.cost->price_per_flight);
+  ASSERT_TRUE(e.ascent);
+  EXPECT_TRUE(e.descent);
+  const auto priced_only = evaluate(inputs, {.flights = Flights::none});
+  EXPECT_FALSE(priced_only.ascent);
+  EXPECT_EQ(priced_only.price_per_flight, e.price_per_flight);
+}
+
+}  // namespace
+}  // namespace srlv::problem
