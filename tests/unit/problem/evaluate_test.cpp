@@ -35,15 +35,11 @@ std::vector<double> at_fraction(const DesignSpace& space, double at) {
   return x;
 }
 
-void expect_same_stage(const StageDesign& a, const StageDesign& b) {
-  EXPECT_EQ(a.chamber_pressure_Pa, b.chamber_pressure_Pa);
-  EXPECT_EQ(a.exit_pressure_Pa, b.exit_pressure_Pa);
-  EXPECT_EQ(a.diameter_m, b.diameter_m);
-  EXPECT_EQ(a.exit_diameter_m, b.exit_diameter_m);
-  EXPECT_EQ(a.burn_time_s, b.burn_time_s);
-  EXPECT_EQ(a.coast_time_s, b.coast_time_s);
-  EXPECT_EQ(a.mixture_ratio, b.mixture_ratio);
-  EXPECT_EQ(a.engines, b.engines);
+// Every named member of `a` equals `b`'s, bit for bit.
+template <class T, class... Member>
+void expect_equal_members(const T& a, const T& b, Member T::*... members) {
+  const auto expect_equal = [](const auto& x, const auto& y) { EXPECT_EQ(x, y); };
+  (expect_equal(a.*members, b.*members), ...);
 }
 
 TEST(DesignSpaceApply, EqualsReadingTheConfigWithTheVectorFixed) {
@@ -60,18 +56,16 @@ TEST(DesignSpaceApply, EqualsReadingTheConfigWithTheVectorFixed) {
     const auto filled = config::Document::from_config(space.fill(doc->config(), x), doc->file_name());
     const auto read = read_problem_inputs(*filled, InputsOf::problem);  // nothing free is left: every value as given
     ASSERT_EQ(applied.vehicle.stages.size(), read.design.vehicle.stages.size());
-    for (std::size_t k = 0; k < applied.vehicle.stages.size(); ++k) expect_same_stage(applied.vehicle.stages[k], read.design.vehicle.stages[k]);
+    for (std::size_t k = 0; k < applied.vehicle.stages.size(); ++k)
+      expect_equal_members(applied.vehicle.stages[k], read.design.vehicle.stages[k], &StageDesign::chamber_pressure_Pa,
+                           &StageDesign::exit_pressure_Pa, &StageDesign::diameter_m, &StageDesign::exit_diameter_m,
+                           &StageDesign::burn_time_s, &StageDesign::coast_time_s, &StageDesign::mixture_ratio, &StageDesign::engines);
     EXPECT_EQ(applied.flight.mission.pitch_deg, read.design.flight.mission.pitch_deg);
     const auto& p = applied.flight.plan;
-    const auto& q = read.design.flight.plan;
-    EXPECT_EQ(p.boostback_time_s, q.boostback_time_s);
-    EXPECT_EQ(p.boostback_pitch_rad, q.boostback_pitch_rad);
-    EXPECT_EQ(p.yaw_rad, q.yaw_rad);
-    EXPECT_EQ(p.reentry_start_altitude_m, q.reentry_start_altitude_m);
-    EXPECT_EQ(p.reentry_end_altitude_m, q.reentry_end_altitude_m);
-    EXPECT_EQ(p.solve_landing_burn_start, q.solve_landing_burn_start);
+    expect_equal_members(p, read.design.flight.plan, &ReturnPlan::boostback_time_s, &ReturnPlan::boostback_pitch_rad, &ReturnPlan::yaw_rad,
+                         &ReturnPlan::reentry_start_altitude_m, &ReturnPlan::reentry_end_altitude_m,
+                         &ReturnPlan::solve_landing_burn_start, &ReturnPlan::landing_burn_start_altitude_m);
     EXPECT_FALSE(p.solve_landing_burn_start);  // fixed by the vector: flown as given
-    EXPECT_EQ(p.landing_burn_start_altitude_m, q.landing_burn_start_altitude_m);
   }
 }
 
