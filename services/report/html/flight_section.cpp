@@ -127,81 +127,90 @@ void violation_rows(const nlohmann::json& flight, const std::string& source, con
   page.table(t);
 }
 
-}  // namespace
+// The verdicts of flight.json: whether the ascent reaches the target orbit and whether the first
+// stage lands.
+void flight_verdicts(Page& page, const nlohmann::json& f) {
+  const auto& a = f.at("ascent");
+  if (a.value("orbit_reached", false))
+    page.verdict(true, fmt::format("The ascent reaches the target orbit: {:.1f} x {:.1f} km, inclination {:.2f} deg.",
+                                   a.value("final_periapsis_altitude_m", NAN) / 1e3,
+                                   a.value("final_apoapsis_altitude_m", NAN) / 1e3,
+                                   a.value("final_inclination_deg", NAN)));
+  else
+    page.verdict(false, "The ascent does NOT reach the target orbit: " +
+                            a.value("reason", std::string("no reason given")));
+  if (!f.contains("descent")) return;
+  const auto& d = f.at("descent");
+  const auto distance = d.contains("landing_distance_m") && d.at("landing_distance_m").is_number()
+                            ? fmt::format("{:.0f} m from the landing site", d.at("landing_distance_m").get<double>())
+                            : std::string("no landing target");
+  const double speed_mps = d.value("landing_speed_mps", NAN);
+  if (d.value("landed", false))
+    page.verdict(true, fmt::format("The first stage lands (REQ-TR-004..006): {}, at {:.2f} m/s.", distance, speed_mps));
+  else
+    page.verdict(false, fmt::format("The first stage does NOT land within REQ-TR-004..006 ({}, {:.1f} m/s at the end, "
+                                    "ended by: {}): {}",
+                                    distance, speed_mps, d.value("end", std::string("?")),
+                                    d.value("reason", std::string("no reason given"))));
+}
 
-void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
-  auto& page = report.page();
-  page.heading("Flight");
-  const auto facts = flight_facts(in.config_path);
-  if (in.flight) {
-    const auto& f = *in.flight;
-    const auto& a = f.at("ascent");
-    const bool orbit = a.value("orbit_reached", false);
-    page.verdict(orbit, orbit ? fmt::format("The ascent reaches the target orbit: {:.1f} x {:.1f} km, inclination {:.2f} deg.",
-                                            a.value("final_periapsis_altitude_m", NAN) / 1e3, a.value("final_apoapsis_altitude_m", NAN) / 1e3,
-                                            a.value("final_inclination_deg", NAN))
-                              : "The ascent does NOT reach the target orbit: " + a.value("reason", std::string("no reason given")));
-    if (f.contains("descent")) {
-      const auto& d = f.at("descent");
-      const bool landed = d.value("landed", false);
-      const auto distance = d.contains("landing_distance_m") && d.at("landing_distance_m").is_number()
-                                ? fmt::format("{:.0f} m from the landing site", d.at("landing_distance_m").get<double>())
-                                : std::string("no landing target");
-      page.verdict(landed, landed ? fmt::format("The first stage lands (REQ-TR-004..006): {}, at {:.2f} m/s.", distance, d.value("landing_speed_mps", NAN))
-                                  : fmt::format("The first stage does NOT land within REQ-TR-004..006 ({}, {:.1f} m/s at the end, ended by: {}): {}", distance,
-                                                d.value("landing_speed_mps", NAN), d.value("end", std::string("?")),
-                                                d.value("reason", std::string("no reason given"))));
-    }
-    page.subheading("Ascent");
-    page.table(field_table(f, in.flight_source, "/ascent",
-                           {{"outcome", "outcome"},
-                            {"launch azimuth [deg]", "launch_azimuth_deg", 2},
-                            {"MECO time [s]", "meco_time_s", 1},
-                            {"MECO altitude [m]", "meco_altitude_m", 0},
-                            {"MECO downrange [m]", "meco_downrange_m", 0},
-                            {"MECO speed [m/s]", "meco_speed_mps", 1},
-                            {"max dynamic pressure [Pa]", "max_dynamic_pressure_Pa", 0},
-                            {"max axial acceleration [g]", "max_axial_acceleration_g", 2},
-                            {"top-stage cutoff [s]", "cutoff_time_s", 1},
-                            {"final periapsis altitude [m]", "final_periapsis_altitude_m", 0},
-                            {"final apoapsis altitude [m]", "final_apoapsis_altitude_m", 0},
-                            {"final eccentricity [-]", "final_eccentricity", 5},
-                            {"final inclination [deg]", "final_inclination_deg", 3},
-                            {"top-stage propellant left [kg]", "propellant_left_kg", 1},
-                            {"orbit reached", "orbit_reached"}}));
-    violation_rows(f, in.flight_source, "ascent", page);
-    if (f.contains("descent")) {
-      page.subheading("Return of the first stage");
-      page.table(field_table(f, in.flight_source, "/descent",
-                             {{"how it ended", "end"},
-                              {"boostback time [s]", "boostback_time_s", 1},
-                              {"re-entry burn start altitude [m]", "reentry_start_altitude_m", 0},
-                              {"re-entry burn end altitude [m]", "reentry_end_altitude_m", 0},
-                              {"re-entry burn start speed [m/s]", "reentry_start_speed_mps", 1},
-                              {"re-entry burn end speed [m/s]", "reentry_end_speed_mps", 1},
-                              {"landing burn start altitude [m]", "landing_burn_start_altitude_m", 0},
-                              {"landing burn start speed [m/s]", "landing_burn_start_speed_mps", 1},
-                              {"landing altitude [m]", "landing_altitude_m", 2},
-                              {"landing speed [m/s]", "landing_speed_mps", 2},
-                              {"landing downrange [m]", "landing_downrange_m", 0},
-                              {"distance to the landing site [m]", "landing_distance_m", 0},
-                              {"max dynamic pressure [Pa]", "max_dynamic_pressure_Pa", 0},
-                              {"max axial acceleration [g]", "max_axial_acceleration_g", 2},
-                              {"propellant left [kg]", "propellant_left_kg", 1},
-                              {"landed (REQ-TR-004..006)", "landed"}}));
-      violation_rows(f, in.flight_source, "descent", page);
-    }
-  } else {
-    page.verdict(false, "No flight.json in the folder: the design was not flown (a vehicle the models cannot build has no flight).");
-  }
+// The ascent's table of flight.json and its path-constraint crossings.
+void ascent_tables(Page& page, const nlohmann::json& f, const std::string& source) {
+  page.subheading("Ascent");
+  page.table(field_table(f, source, "/ascent",
+                         {{"outcome", "outcome"},
+                          {"launch azimuth [deg]", "launch_azimuth_deg", 2},
+                          {"MECO time [s]", "meco_time_s", 1},
+                          {"MECO altitude [m]", "meco_altitude_m", 0},
+                          {"MECO downrange [m]", "meco_downrange_m", 0},
+                          {"MECO speed [m/s]", "meco_speed_mps", 1},
+                          {"max dynamic pressure [Pa]", "max_dynamic_pressure_Pa", 0},
+                          {"max axial acceleration [g]", "max_axial_acceleration_g", 2},
+                          {"top-stage cutoff [s]", "cutoff_time_s", 1},
+                          {"final periapsis altitude [m]", "final_periapsis_altitude_m", 0},
+                          {"final apoapsis altitude [m]", "final_apoapsis_altitude_m", 0},
+                          {"final eccentricity [-]", "final_eccentricity", 5},
+                          {"final inclination [deg]", "final_inclination_deg", 3},
+                          {"top-stage propellant left [kg]", "propellant_left_kg", 1},
+                          {"orbit reached", "orbit_reached"}}));
+  violation_rows(f, source, "ascent", page);
+}
 
-  const auto phases = read_phases(in.histories_dir);
-  if (phases.empty()) {
-    page.paragraph("No time histories in " + in.histories_dir.filename().string() + "/: nothing to plot.");
-    return;
-  }
-  if (!facts.note.empty()) page.paragraph(facts.note + ".");
+// The return's table of flight.json and its path-constraint crossings.
+void return_tables(Page& page, const nlohmann::json& f, const std::string& source) {
+  page.subheading("Return of the first stage");
+  page.table(field_table(f, source, "/descent",
+                         {{"how it ended", "end"},
+                          {"boostback time [s]", "boostback_time_s", 1},
+                          {"re-entry burn start altitude [m]", "reentry_start_altitude_m", 0},
+                          {"re-entry burn end altitude [m]", "reentry_end_altitude_m", 0},
+                          {"re-entry burn start speed [m/s]", "reentry_start_speed_mps", 1},
+                          {"re-entry burn end speed [m/s]", "reentry_end_speed_mps", 1},
+                          {"landing burn start altitude [m]", "landing_burn_start_altitude_m", 0},
+                          {"landing burn start speed [m/s]", "landing_burn_start_speed_mps", 1},
+                          {"landing altitude [m]", "landing_altitude_m", 2},
+                          {"landing speed [m/s]", "landing_speed_mps", 2},
+                          {"landing downrange [m]", "landing_downrange_m", 0},
+                          {"distance to the landing site [m]", "landing_distance_m", 0},
+                          {"max dynamic pressure [Pa]", "max_dynamic_pressure_Pa", 0},
+                          {"max axial acceleration [g]", "max_axial_acceleration_g", 2},
+                          {"propellant left [kg]", "propellant_left_kg", 1},
+                          {"landed (REQ-TR-004..006)", "landed"}}));
+  violation_rows(f, source, "descent", page);
+}
 
+// Where the first stage lands, a point on the trajectories: the launch pad (RTLS) or the DRL
+// target; nothing without a return or without a DRL target.
+std::optional<Series> landing_site(const FlightFacts& facts, bool returns) {
+  if (!returns || (facts.mode == ReuseMode::drl && !facts.landing_downrange_m)) return std::nullopt;
+  const double site_km = facts.mode == ReuseMode::drl ? *facts.landing_downrange_m / 1e3 : 0.0;
+  const char* label = facts.mode == ReuseMode::drl ? "landing site (DRL target)" : "landing site (the launch pad)";
+  return Series{label, {site_km}, {0.0}, Series::Style::points, false};
+}
+
+// Altitude against downrange, every phase flown, and, with a return, the first stage's flight alone
+// (its ascent phases and its return) at a scale where the landing site shows.
+void trajectory_plots(ReportBuilder& report, const std::vector<Phase>& phases, const FlightFacts& facts, bool returns) {
   Plot trajectory;
   trajectory.name = "flight_trajectory";
   trajectory.title = "Altitude against downrange: ascent and return";
@@ -210,29 +219,23 @@ void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
   trajectory.x_column = "downrange_km";
   trajectory.y_column = "altitude_km";
   trajectory.series = phase_series(phases, "downrange_km", 1, "altitude_m", 1e-3);
-  const bool returns = std::any_of(phases.begin(), phases.end(), [](const Phase& p) { return !p.ascent; });
-  std::optional<Series> landing_site;
-  if (returns && (facts.mode != ReuseMode::drl || facts.landing_downrange_m)) {
-    const double site_km = facts.mode == ReuseMode::drl ? *facts.landing_downrange_m / 1e3 : 0.0;
-    landing_site = Series{facts.mode == ReuseMode::drl ? "landing site (DRL target)" : "landing site (the launch pad)", {site_km}, {0.0},
-                          Series::Style::points, false};
-    trajectory.series.push_back(*landing_site);
-  }
+  const auto site = landing_site(facts, returns);
+  if (site) trajectory.series.push_back(*site);
   report.plot(trajectory);
-  if (returns) {
-    // The return close up: the first stage's flight alone (its ascent phases and its return), at a
-    // scale where the landing site shows.
-    std::vector<Phase> first_stage;
-    for (const auto& ph : phases)
-      if (!ph.ascent || ph.label.starts_with("ascent: stage1")) first_stage.push_back(ph);
-    Plot close = trajectory;
-    close.name = "flight_return_trajectory";
-    close.title = "Altitude against downrange: the first stage, up and back";
-    close.series = phase_series(first_stage, "downrange_km", 1, "altitude_m", 1e-3);
-    if (landing_site) close.series.push_back(*landing_site);
-    report.plot(close);
-  }
+  if (!returns) return;
+  std::vector<Phase> first_stage;
+  for (const auto& ph : phases)
+    if (!ph.ascent || ph.label.starts_with("ascent: stage1")) first_stage.push_back(ph);
+  Plot close = trajectory;
+  close.name = "flight_return_trajectory";
+  close.title = "Altitude against downrange: the first stage, up and back";
+  close.series = phase_series(first_stage, "downrange_km", 1, "altitude_m", 1e-3);
+  if (site) close.series.push_back(*site);
+  report.plot(close);
+}
 
+// Latitude against longitude, with the launch site when the config gives it.
+void ground_track_plot(ReportBuilder& report, const std::vector<Phase>& phases, const FlightFacts& facts) {
   Plot track;
   track.name = "flight_ground_track";
   track.title = "Ground track";
@@ -244,7 +247,11 @@ void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
   if (std::isfinite(facts.site_latitude_deg))
     track.series.push_back({"launch site", {facts.site_longitude_deg}, {facts.site_latitude_deg}, Series::Style::points, false});
   report.plot(track);
+}
 
+// The time histories, with the path-constraint limits of the ascent (and of the return, if flown)
+// on the dynamic pressure and the axial acceleration.
+void time_plots(ReportBuilder& report, const std::vector<Phase>& phases, const FlightFacts& facts, bool returns) {
   report.plot(time_plot(phases, "flight_altitude", "Altitude", "altitude_km", "altitude_m", 1e-3, "km"));
   report.plot(time_plot(phases, "flight_speed", "Speed relative to the ground", "speed_mps", "speed_mps", 1, "m/s"));
   auto q = time_plot(phases, "flight_dynamic_pressure", "Dynamic pressure", "dynamic_pressure_kPa", "dynamic_pressure_Pa", 1e-3, "kPa");
@@ -263,6 +270,33 @@ void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
   auto mass = time_plot(phases, "flight_mass", "Mass", "mass_t", "mass_kg", 1e-3, "t");
   mass.y_from_zero = true;
   report.plot(mass);
+}
+
+}  // namespace
+
+void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
+  auto& page = report.page();
+  page.heading("Flight");
+  const auto facts = flight_facts(in.config_path);
+  if (in.flight) {
+    flight_verdicts(page, *in.flight);
+    ascent_tables(page, *in.flight, in.flight_source);
+    if (in.flight->contains("descent")) return_tables(page, *in.flight, in.flight_source);
+  } else {
+    page.verdict(false, "No flight.json in the folder: the design was not flown "
+                        "(a vehicle the models cannot build has no flight).");
+  }
+
+  const auto phases = read_phases(in.histories_dir);
+  if (phases.empty()) {
+    page.paragraph("No time histories in " + in.histories_dir.filename().string() + "/: nothing to plot.");
+    return;
+  }
+  if (!facts.note.empty()) page.paragraph(facts.note + ".");
+  const bool returns = std::any_of(phases.begin(), phases.end(), [](const Phase& p) { return !p.ascent; });
+  trajectory_plots(report, phases, facts, returns);
+  ground_track_plot(report, phases, facts);
+  time_plots(report, phases, facts, returns);
 }
 
 void simulate_page(ReportBuilder& report) {
