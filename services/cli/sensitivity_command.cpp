@@ -98,18 +98,10 @@ std::string tornado_script(const std::string& unit, std::size_t bars) {
   return gp;
 }
 
-int run_sensitivity(const SensitivityOptions& o) {
-  const auto doc = report::load_config(o.config_path);
-  const auto parameters = uncertainty::uncertain_parameters(*doc);
-  const auto cers = CerTable::builtin();
-  const auto nominal = uncertainty::evaluate_design(*doc, cers, true);
-  if (!nominal.built) {
-    std::cerr << "infeasible design: " << nominal.reason << '\n';
-    return kExitFailure;
-  }
-  const auto cost_parameters = config::read_cost_parameters(*doc);
-  const std::string unit = fmt::format("k {} (FY{})", cost_parameters.currency, cost_parameters.year);
-
+// The design evaluated again at each one-at-a-time change of its uncertain parameters.
+std::vector<Row> one_at_a_time_rows(const config::Document& doc,
+                                    const std::vector<uncertainty::ParameterSource>& parameters, const CerTable& cers,
+                                    const uncertainty::DesignOutcome& nominal) {
   std::vector<Row> rows;
   std::vector<double> values;
   for (const auto& p : parameters) values.push_back(p.parameter.nominal);
@@ -119,14 +111,16 @@ int run_sensitivity(const SensitivityOptions& o) {
     const auto& p = parameters[c.parameter];
     auto v = values;
     v[c.parameter] = c.value;
-    const auto changed = config::Document::from_config(uncertainty::with_values(doc->config(), parameters, v, doc->file_name()), doc->file_name());
+    const auto changed = config::Document::from_config(
+        uncertainty::with_values(doc.config(), parameters, v, doc.file_name()), doc.file_name());
     // A cost parameter leaves the vehicle and its flight as they are: only the price is computed again.
     const bool cost_only = p.parameter.path.starts_with("cost.");
     Row r{p.parameter.path, c.change, p.parameter.relative, p.parameter.nominal, c.value, {}};
     try {
       r.outcome = uncertainty::evaluate_design(*changed, cers, !cost_only);
     } catch (const config::ConfigError& e) {
-      throw config::ConfigError(doc->file_name(), p.line, p.parameter.path, fmt::format("at {:.6g}: {}", c.value, e.what()));
+      throw config::ConfigError(doc.file_name(), p.line, p.parameter.path,
+                                fmt::format("at {:.6g}: {}", c.value, e.what()));
     }
     if (cost_only) {
       r.outcome.flown = nominal.flown;
@@ -135,14 +129,24 @@ int run_sensitivity(const SensitivityOptions& o) {
     }
     rows.push_back(std::move(r));
   }
+  return rows;
+}
 
-  const auto& v = *nominal.vehicle;
-  const auto propellants = config::with_config_prices(*doc, PropellantCatalog::builtin());
-  const auto engines = cer_bound(v, cost_parameters, propellants, *nominal.cost, [](const Cer& c) { return c.name == "engine"; });
-  const auto all = cer_bound(v, cost_parameters, propellants, *nominal.cost, [](const Cer&) { return true; });
+// What the sensitivity found: the nominal design, a row per change and the CER bounds, in the
+// config's money.
+struct Findings {
+  uncertainty::DesignOutcome nominal;
+  CostParameters cost_parameters;
+  std::string unit;  // of the prices, e.g. "k USD (FY2018)"
+  std::vector<Row> rows;
+  CerBound engines, all;
+};
 
+// sensitivity.json: the nominal design, the rows and the CER bounds.
+nlohmann::json sensitivity_json(const std::string& config_path, const Findings& f) {
+  const auto& nominal = f.nominal;
   nlohmann::json json_rows = nlohmann::json::array();
-  for (const auto& r : rows)
+  for (const auto& r : f.rows)
     json_rows.push_back({{"parameter", r.parameter},
                          {"change", r.change},
                          {"relative", r.relative},
@@ -157,73 +161,119 @@ int run_sensitivity(const SensitivityOptions& o) {
                          {"orbit_reached", r.outcome.orbit_reached},
                          {"landed", optional_bool(r.outcome.landed)},
                          {"reason", r.outcome.reason}});
-  const nlohmann::json json = {{"config", o.config_path},
-                               {"currency", cost_parameters.currency},
-                               {"year", cost_parameters.year},
-                               {"unit", unit},
-                               {"nominal",
-                                {{"gtow_kg", nominal.gtow_kg},
-                                 {"price_per_flight", nominal.price_per_flight},
-                                 {"orbit_reached", nominal.orbit_reached},
-                                 {"landed", optional_bool(nominal.landed)}}},
-                               {"rows", json_rows},
-                               {"cer_bounds", {{"engines", bound_json(engines)}, {"all", bound_json(all)}}}};
+  return {{"config", config_path},
+          {"currency", f.cost_parameters.currency},
+          {"year", f.cost_parameters.year},
+          {"unit", f.unit},
+          {"nominal",
+           {{"gtow_kg", nominal.gtow_kg},
+            {"price_per_flight", nominal.price_per_flight},
+            {"orbit_reached", nominal.orbit_reached},
+            {"landed", optional_bool(nominal.landed)}}},
+          {"rows", json_rows},
+          {"cer_bounds", {{"engines", bound_json(f.engines)}, {"all", bound_json(f.all)}}}};
+}
 
+// sensitivity.csv: a line per row.
+void write_rows_csv(const fs::path& dir, const Findings& f) {
+  const auto& nominal = f.nominal;
+  std::ofstream csv(dir / "sensitivity.csv");
+  csv << fmt::format("parameter,change,relative,nominal_value,value,gtow_kg,price_per_flight_k{0}{1},"
+                     "gtow_change_pct,price_change_pct,parameter_to_price_change_ratio,built,orbit_reached,landed\n",
+                     f.cost_parameters.currency, f.cost_parameters.year);
+  for (const auto& r : f.rows)
+    csv << fmt::format("{},{:.6g},{},{:.9g},{:.9g},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", r.parameter,
+                       r.change, r.relative, r.nominal_value, r.value, r.outcome.gtow_kg, r.outcome.price_per_flight,
+                       change_pct(r.outcome.gtow_kg, nominal.gtow_kg),
+                       change_pct(r.outcome.price_per_flight, nominal.price_per_flight),
+                       ratio_of(r, nominal.price_per_flight), r.outcome.built, r.outcome.orbit_reached,
+                       r.outcome.landed ? (*r.outcome.landed ? "true" : "false") : "");
+}
+
+// The tornado (tornado.csv and its chart): per parameter its + and - price changes, the largest swing
+// first, then the CER bounds.
+void write_tornado(const fs::path& dir, const Findings& f) {
+  const double nominal_price = f.nominal.price_per_flight;
+  struct Bar {
+    std::string label;
+    double plus = 0, minus = 0;
+  };
+  std::vector<Bar> bars;
+  for (const auto& r : f.rows) {
+    auto it = std::find_if(bars.begin(), bars.end(), [&](const Bar& b) { return b.label == r.parameter; });
+    if (it == bars.end()) it = bars.insert(bars.end(), Bar{r.parameter});
+    (r.change >= 0 ? it->plus : it->minus) = change_pct(r.outcome.price_per_flight, nominal_price);
+  }
+  const auto swing = [](const Bar& b) {
+    return std::max(std::abs(std::isfinite(b.plus) ? b.plus : 0), std::abs(std::isfinite(b.minus) ? b.minus : 0));
+  };
+  std::stable_sort(bars.begin(), bars.end(), [&](const Bar& a, const Bar& b) { return swing(a) > swing(b); });
+  bars.push_back({"CERs: engines at exp(+-SE)", change_pct(f.engines.price_high, nominal_price),
+                  change_pct(f.engines.price_low, nominal_price)});
+  bars.push_back({"CERs: all at exp(+-SE)", change_pct(f.all.price_high, nominal_price),
+                  change_pct(f.all.price_low, nominal_price)});
+  std::ofstream t(dir / "tornado.csv");
+  t << "parameter,plus_price_change_pct,minus_price_change_pct\n";
+  for (const auto& b : bars)
+    t << fmt::format("{},{:.4f},{:.4f}\n", b.label, std::isfinite(b.plus) ? b.plus : 0.0,
+                     std::isfinite(b.minus) ? b.minus : 0.0);
+  t.close();
+  report::run_gnuplot(dir.string(), "tornado", tornado_script(f.unit, bars.size()));
+}
+
+// What a row's design failed to do, for its line of the summary (nothing when it did it all).
+std::string shortfall(const uncertainty::DesignOutcome& outcome) {
+  if (!outcome.built) return "  (not built: " + outcome.reason + ")";
+  if (outcome.flown && !outcome.orbit_reached) return "  (no orbit)";
+  if (outcome.landed && !*outcome.landed) return "  (no landing)";
+  return "";
+}
+
+// The summary on stdout: the nominal design, a line per row, the CER bounds and where the files are.
+void print_summary(const std::string& config_path, const Findings& f, const fs::path& dir) {
+  const auto& nominal = f.nominal;
+  std::cout << fmt::format("srlv sensitivity of {}: nominal GTOW {:.0f} kg, price per flight {:.1f} {}\n", config_path,
+                           nominal.gtow_kg, nominal.price_per_flight, f.unit);
+  for (const auto& r : f.rows)
+    std::cout << fmt::format("  {:<48} {:>+9.4g}{} GTOW {:>+7.2f} %  price {:>+7.2f} %{}\n", r.parameter, r.change,
+                             r.relative ? " (rel)" : "      ", change_pct(r.outcome.gtow_kg, nominal.gtow_kg),
+                             change_pct(r.outcome.price_per_flight, nominal.price_per_flight), shortfall(r.outcome));
+  std::cout << fmt::format("  CER bounds, vehicle TFU: engines {:+.1f} % / {:+.1f} %, all {:+.1f} % / {:+.1f} %; "
+                           "price at the bounds (all) {:.1f} .. {:.1f}\n",
+                           f.engines.vehicle_tfu_low_pct, f.engines.vehicle_tfu_high_pct, f.all.vehicle_tfu_low_pct,
+                           f.all.vehicle_tfu_high_pct, f.all.price_low, f.all.price_high);
+  std::cout << "results in " << dir.string() << '\n';
+}
+
+int run_sensitivity(const SensitivityOptions& o) {
+  const auto doc = report::load_config(o.config_path);
+  const auto parameters = uncertainty::uncertain_parameters(*doc);
+  const auto cers = CerTable::builtin();
+  Findings f{.nominal = uncertainty::evaluate_design(*doc, cers, true)};
+  if (!f.nominal.built) {
+    std::cerr << "infeasible design: " << f.nominal.reason << '\n';
+    return kExitFailure;
+  }
+  f.cost_parameters = config::read_cost_parameters(*doc);
+  f.unit = fmt::format("k {} (FY{})", f.cost_parameters.currency, f.cost_parameters.year);
+  f.rows = one_at_a_time_rows(*doc, parameters, cers, f.nominal);
+  const auto& v = *f.nominal.vehicle;
+  const auto propellants = config::with_config_prices(*doc, PropellantCatalog::builtin());
+  f.engines =
+      cer_bound(v, f.cost_parameters, propellants, *f.nominal.cost, [](const Cer& c) { return c.name == "engine"; });
+  f.all = cer_bound(v, f.cost_parameters, propellants, *f.nominal.cost, [](const Cer&) { return true; });
+
+  const nlohmann::json json = sensitivity_json(o.config_path, f);
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
   report::write_version_file(dir);
   std::ofstream(dir / "sensitivity.json") << json.dump(2) << '\n';
-  {
-    std::ofstream csv(dir / "sensitivity.csv");
-    csv << fmt::format("parameter,change,relative,nominal_value,value,gtow_kg,price_per_flight_k{0}{1},gtow_change_pct,price_change_pct,"
-                       "parameter_to_price_change_ratio,built,orbit_reached,landed\n",
-                       cost_parameters.currency, cost_parameters.year);
-    for (const auto& r : rows)
-      csv << fmt::format("{},{:.6g},{},{:.9g},{:.9g},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", r.parameter, r.change, r.relative, r.nominal_value,
-                         r.value, r.outcome.gtow_kg, r.outcome.price_per_flight, change_pct(r.outcome.gtow_kg, nominal.gtow_kg),
-                         change_pct(r.outcome.price_per_flight, nominal.price_per_flight), ratio_of(r, nominal.price_per_flight), r.outcome.built,
-                         r.outcome.orbit_reached, r.outcome.landed ? (*r.outcome.landed ? "true" : "false") : "");
-  }
-  {
-    // The tornado: per parameter its + and - price changes, the largest swing first, then the CER bounds.
-    struct Bar {
-      std::string label;
-      double plus = 0, minus = 0;
-    };
-    std::vector<Bar> bars;
-    for (const auto& r : rows) {
-      auto it = std::find_if(bars.begin(), bars.end(), [&](const Bar& b) { return b.label == r.parameter; });
-      if (it == bars.end()) it = bars.insert(bars.end(), Bar{r.parameter});
-      (r.change >= 0 ? it->plus : it->minus) = change_pct(r.outcome.price_per_flight, nominal.price_per_flight);
-    }
-    const auto swing = [](const Bar& b) { return std::max(std::abs(std::isfinite(b.plus) ? b.plus : 0), std::abs(std::isfinite(b.minus) ? b.minus : 0)); };
-    std::stable_sort(bars.begin(), bars.end(), [&](const Bar& a, const Bar& b) { return swing(a) > swing(b); });
-    bars.push_back({"CERs: engines at exp(+-SE)", change_pct(engines.price_high, nominal.price_per_flight), change_pct(engines.price_low, nominal.price_per_flight)});
-    bars.push_back({"CERs: all at exp(+-SE)", change_pct(all.price_high, nominal.price_per_flight), change_pct(all.price_low, nominal.price_per_flight)});
-    std::ofstream t(dir / "tornado.csv");
-    t << "parameter,plus_price_change_pct,minus_price_change_pct\n";
-    for (const auto& b : bars) t << fmt::format("{},{:.4f},{:.4f}\n", b.label, std::isfinite(b.plus) ? b.plus : 0.0, std::isfinite(b.minus) ? b.minus : 0.0);
-    t.close();
-    report::run_gnuplot(dir.string(), "tornado", tornado_script(unit, bars.size()));
-  }
-
-  if (o.json) {
+  write_rows_csv(dir, f);
+  write_tornado(dir, f);
+  if (o.json)
     std::cout << json.dump(2) << '\n';
-  } else {
-    std::cout << fmt::format("srlv sensitivity of {}: nominal GTOW {:.0f} kg, price per flight {:.1f} {}\n", o.config_path, nominal.gtow_kg,
-                             nominal.price_per_flight, unit);
-    for (const auto& r : rows)
-      std::cout << fmt::format("  {:<48} {:>+9.4g}{} GTOW {:>+7.2f} %  price {:>+7.2f} %{}\n", r.parameter, r.change, r.relative ? " (rel)" : "      ",
-                               change_pct(r.outcome.gtow_kg, nominal.gtow_kg), change_pct(r.outcome.price_per_flight, nominal.price_per_flight),
-                               !r.outcome.built                          ? "  (not built: " + r.outcome.reason + ")"
-                               : r.outcome.flown && !r.outcome.orbit_reached ? std::string("  (no orbit)")
-                               : r.outcome.landed && !*r.outcome.landed      ? std::string("  (no landing)")
-                                                                             : std::string());
-    std::cout << fmt::format("  CER bounds, vehicle TFU: engines {:+.1f} % / {:+.1f} %, all {:+.1f} % / {:+.1f} %; price at the bounds (all) {:.1f} .. {:.1f}\n",
-                             engines.vehicle_tfu_low_pct, engines.vehicle_tfu_high_pct, all.vehicle_tfu_low_pct, all.vehicle_tfu_high_pct, all.price_low,
-                             all.price_high);
-    std::cout << "results in " << dir.string() << '\n';
-  }
+  else
+    print_summary(o.config_path, f, dir);
   return kExitOk;
 }
 
