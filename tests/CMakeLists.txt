@@ -152,3 +152,11 @@ srlv_add_test(unit_config_identity SOURCES unit/wire/config_identity_test.cpp DE
 srlv_add_test(unit_coordinator
               SOURCES unit/coordinator/chunk_size_test.cpp unit/coordinator/evaluator_registry_test.cpp unit/coordinator/batch_dispatch_test.cpp
               DEPENDS srlv_coordinator LABELS unit)
+# No function over 120 lines in common/ or services/ (scripts/check-function-length.py), and the
+# script itself on a file whose functions' extents are counted by hand.
+add_test(NAME style_function_length COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-function-length.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME style_function_length_script
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length_test.py
+                 ${PROJECT_SOURCE_DIR}/scripts/check-function-length.py)
+set_tests_properties(style_function_length style_function_length_script PROPERTIES LABELS style)
