@@ -162,3 +162,7 @@ add_test(NAME style_function_length_script
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length_test.py
                  ${PROJECT_SOURCE_DIR}/scripts/check-function-length.py)
 set_tests_properties(style_function_length style_function_length_script PROPERTIES LABELS style)
+# The code's format (.clang-format: Google's style, 120 columns) and no line of C++ over 120 columns.
+find_program(CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME style_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(style_format PROPERTIES LABELS style)

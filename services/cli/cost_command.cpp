@@ -28,7 +28,9 @@ int run_cost(const ConfigCommandOptions& options) {
 }  // namespace
 
 void add_cost_command(CLI::App& app) {
-  add_config_command(app, "cost", "Price a fully fixed design: TFU, development, manufacturing, operations, price per flight", run_cost, std::make_shared<ConfigCommandOptions>());
+  add_config_command(app, "cost",
+                     "Price a fully fixed design: TFU, development, manufacturing, operations, price per flight",
+                     run_cost, std::make_shared<ConfigCommandOptions>());
 }
 
 }  // namespace srlv::cli

@@ -22,7 +22,7 @@ struct OptimizeOptions {
   unsigned threads = 0;  // threads of the in-process evaluator and of the return search (0: one per core)
   std::optional<std::uint64_t> seed;
   std::optional<int> generations;
-  std::string resume_dir;  // continue the campaign whose checkpoint is there
+  std::string resume_dir;    // continue the campaign whose checkpoint is there
   std::string security_dir;  // DDS Security material (deploy/security/make-security.sh); empty: none
   bool quiet = false;
 };

@@ -55,19 +55,23 @@ int run_optimize(const OptimizeOptions& o) {
 
 CLI::Option* add_threads_option(CLI::App& command, unsigned& threads) {
   return command
-      .add_option("--threads", threads,
-                  fmt::format("Threads of each campaign's in-process evaluation and return search (default: one per core; at most {})",
-                              coordinator::kMaxCampaignThreads))
+      .add_option(
+          "--threads", threads,
+          fmt::format(
+              "Threads of each campaign's in-process evaluation and return search (default: one per core; at most {})",
+              coordinator::kMaxCampaignThreads))
       ->check(CLI::Range(0u, coordinator::kMaxCampaignThreads));
 }
 
 void add_optimize_command(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
-  auto* cmd = app.add_subcommand("optimize", "Optimise a design: island-model differential evolution, then the return by harmony search");
+  auto* cmd = app.add_subcommand(
+      "optimize", "Optimise a design: island-model differential evolution, then the return by harmony search");
   cmd->add_option("--config", o->config_path, "Config file with free parameters (Protobuf text format)")->required();
   cmd->add_option("--out", o->out_dir, "Directory for the results");
   cmd->add_option("--resume", o->resume_dir, "Continue the campaign checkpointed in DIR (same config and seed)");
-  cmd->add_option("--evaluators", o->evaluators, "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)");
+  cmd->add_option("--evaluators", o->evaluators,
+                  "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)");
   wire::add_domain_option(*cmd, o->domain, "DDS domain id of the campaign");
   add_threads_option(*cmd, o->threads);
   cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");

@@ -47,12 +47,13 @@ struct CerBound {
   double price_low = 0, price_high = 0;  // output money
 };
 
-CerBound cer_bound(const Vehicle& vehicle, const CostParameters& parameters, const PropellantCatalog& propellants, const CostBreakdown& nominal,
-                   const std::function<bool(const Cer&)>& selected) {
+CerBound cer_bound(const Vehicle& vehicle, const CostParameters& parameters, const PropellantCatalog& propellants,
+                   const CostBreakdown& nominal, const std::function<bool(const Cer&)>& selected) {
   const auto base = CerTable::builtin();
   const MoneyConverter money(parameters.currency, parameters.year);
   const auto at = [&](double sigmas) {
-    return price_vehicle(vehicle, parameters, base.with_errors([&](const Cer& c) { return selected(c) ? sigmas : 0.0; }), propellants);
+    return price_vehicle(vehicle, parameters,
+                         base.with_errors([&](const Cer& c) { return selected(c) ? sigmas : 0.0; }), propellants);
   };
   const auto low = at(-1), high = at(+1);
   CerBound b;
@@ -89,11 +90,17 @@ std::string tornado_script(const std::string& unit, std::size_t bars) {
   std::string gp = "set datafile separator ','\nset grid x\nset key outside bottom center horizontal\n";
   const double height = std::max(400.0, 60.0 + 28.0 * static_cast<double>(bars));
   for (const std::string ext : {"png", "svg"}) {
-    gp += fmt::format("set terminal {} size 1000,{:.0f} font ',10'\nset termoption noenhanced\nset output 'tornado.{}'\n", ext == "png" ? "pngcairo" : "svg", height, ext);
-    gp += fmt::format("set title 'Price per flight, one at a time ({})'\nset xlabel 'price per flight change [%]'\n", unit);
+    gp +=
+        fmt::format("set terminal {} size 1000,{:.0f} font ',10'\nset termoption noenhanced\nset output 'tornado.{}'\n",
+                    ext == "png" ? "pngcairo" : "svg", height, ext);
+    gp += fmt::format("set title 'Price per flight, one at a time ({})'\nset xlabel 'price per flight change [%]'\n",
+                      unit);
     gp += "set yrange [-1:*] reverse\nset style fill solid 0.7 border -1\n";
-    gp += "plot 'tornado.csv' skip 1 using (0):0:($3<0?$3:0):($3<0?0:$3):($0-0.35):($0+0.35):ytic(1) with boxxyerror lc rgb '#4477aa' title 'minus', "
-          "'' skip 1 using (0):0:($2<0?$2:0):($2<0?0:$2):($0-0.35):($0+0.35) with boxxyerror lc rgb '#cc6677' title 'plus'\n";
+    gp +=
+        "plot 'tornado.csv' skip 1 using (0):0:($3<0?$3:0):($3<0?0:$3):($0-0.35):($0+0.35):ytic(1) with boxxyerror lc "
+        "rgb '#4477aa' title 'minus', "
+        "'' skip 1 using (0):0:($2<0?$2:0):($2<0?0:$2):($0-0.35):($0+0.35) with boxxyerror lc rgb '#cc6677' title "
+        "'plus'\n";
   }
   return gp;
 }
@@ -178,9 +185,10 @@ nlohmann::json sensitivity_json(const std::string& config_path, const Findings& 
 void write_rows_csv(const fs::path& dir, const Findings& f) {
   const auto& nominal = f.nominal;
   std::ofstream csv(dir / "sensitivity.csv");
-  csv << fmt::format("parameter,change,relative,nominal_value,value,gtow_kg,price_per_flight_k{0}{1},"
-                     "gtow_change_pct,price_change_pct,parameter_to_price_change_ratio,built,orbit_reached,landed\n",
-                     f.cost_parameters.currency, f.cost_parameters.year);
+  csv << fmt::format(
+      "parameter,change,relative,nominal_value,value,gtow_kg,price_per_flight_k{0}{1},"
+      "gtow_change_pct,price_change_pct,parameter_to_price_change_ratio,built,orbit_reached,landed\n",
+      f.cost_parameters.currency, f.cost_parameters.year);
   for (const auto& r : f.rows)
     csv << fmt::format("{},{:.6g},{},{:.9g},{:.9g},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", r.parameter,
                        r.change, r.relative, r.nominal_value, r.value, r.outcome.gtow_kg, r.outcome.price_per_flight,
@@ -238,10 +246,11 @@ void print_summary(const std::string& config_path, const Findings& f, const fs::
     std::cout << fmt::format("  {:<48} {:>+9.4g}{} GTOW {:>+7.2f} %  price {:>+7.2f} %{}\n", r.parameter, r.change,
                              r.relative ? " (rel)" : "      ", change_pct(r.outcome.gtow_kg, nominal.gtow_kg),
                              change_pct(r.outcome.price_per_flight, nominal.price_per_flight), shortfall(r.outcome));
-  std::cout << fmt::format("  CER bounds, vehicle TFU: engines {:+.1f} % / {:+.1f} %, all {:+.1f} % / {:+.1f} %; "
-                           "price at the bounds (all) {:.1f} .. {:.1f}\n",
-                           f.engines.vehicle_tfu_low_pct, f.engines.vehicle_tfu_high_pct, f.all.vehicle_tfu_low_pct,
-                           f.all.vehicle_tfu_high_pct, f.all.price_low, f.all.price_high);
+  std::cout << fmt::format(
+      "  CER bounds, vehicle TFU: engines {:+.1f} % / {:+.1f} %, all {:+.1f} % / {:+.1f} %; "
+      "price at the bounds (all) {:.1f} .. {:.1f}\n",
+      f.engines.vehicle_tfu_low_pct, f.engines.vehicle_tfu_high_pct, f.all.vehicle_tfu_low_pct,
+      f.all.vehicle_tfu_high_pct, f.all.price_low, f.all.price_high);
   std::cout << "results in " << dir.string() << '\n';
 }
 
@@ -281,9 +290,13 @@ int run_sensitivity(const SensitivityOptions& o) {
 
 void add_sensitivity_command(CLI::App& app) {
   auto o = std::make_shared<SensitivityOptions>();
-  auto* cmd = app.add_subcommand("sensitivity", "One-at-a-time sensitivity of a fixed design's GTOW and price per flight, and the CER bounds");
-  cmd->add_option("--config", o->config_path, "Config file of a fixed design (its `sensitivity` block, or the default set)")->required();
-  cmd->add_option("--out", o->out_dir, "Directory for sensitivity.json, sensitivity.csv and the tornado chart")->required();
+  auto* cmd = app.add_subcommand(
+      "sensitivity", "One-at-a-time sensitivity of a fixed design's GTOW and price per flight, and the CER bounds");
+  cmd->add_option("--config", o->config_path,
+                  "Config file of a fixed design (its `sensitivity` block, or the default set)")
+      ->required();
+  cmd->add_option("--out", o->out_dir, "Directory for sensitivity.json, sensitivity.csv and the tornado chart")
+      ->required();
   cmd->add_flag("--json", o->json, "Print sensitivity.json on stdout as well");
   cmd->callback([o] {
     const int status = run_sensitivity(*o);

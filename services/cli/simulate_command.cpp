@@ -24,10 +24,13 @@ int run_simulate(const ConfigCommandOptions& options) {
     std::ofstream(dir / "flight.json") << report::flight_json(*flight).dump(2) << '\n';
     report::write_version_file(dir);
     if (std::filesystem::absolute(options.config_path) != std::filesystem::absolute(dir / "config.pbtxt"))
-      std::filesystem::copy_file(options.config_path, dir / "config.pbtxt", std::filesystem::copy_options::overwrite_existing);
+      std::filesystem::copy_file(options.config_path, dir / "config.pbtxt",
+                                 std::filesystem::copy_options::overwrite_existing);
   }
-  if (options.json) std::cout << report::flight_json(*flight).dump(2) << '\n';
-  else std::cout << report::flight_text(*flight);
+  if (options.json)
+    std::cout << report::flight_json(*flight).dump(2) << '\n';
+  else
+    std::cout << report::flight_text(*flight);
   return kExitOk;
 }
 
@@ -35,8 +38,10 @@ int run_simulate(const ConfigCommandOptions& options) {
 
 void add_simulate_command(CLI::App& app) {
   auto options = std::make_shared<ConfigCommandOptions>();
-  auto* cmd = add_config_command(app, "simulate", "Fly a fully fixed design to orbit and its first stage back", run_simulate, options);
-  cmd->add_option("--out", options->out_dir, "Directory for the time histories (CSV per stage and phase), flight.json and the config flown");
+  auto* cmd = add_config_command(app, "simulate", "Fly a fully fixed design to orbit and its first stage back",
+                                 run_simulate, options);
+  cmd->add_option("--out", options->out_dir,
+                  "Directory for the time histories (CSV per stage and phase), flight.json and the config flown");
 }
 
 }  // namespace srlv::cli

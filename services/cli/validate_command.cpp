@@ -31,15 +31,16 @@ void print_table(const validation::ValidationTable& table) {
   if (!table.note.empty()) std::cout << '\n' << table.note << '\n';
   for (const auto& figure : table.figures) {
     const int decimals = figure.unit == "kg" ? 0 : figure.unit == "m" ? 3 : 1;
-    report::TextTable t({fmt::format("{} [{}]", figure.quantity, figure.unit), "actual", "thesis", "ours", "ours-thesis %",
-                 "ours-actual %"});
+    report::TextTable t({fmt::format("{} [{}]", figure.quantity, figure.unit), "actual", "thesis", "ours",
+                         "ours-thesis %", "ours-actual %"});
     for (const auto& r : figure.rows)
-      t.add_row({r.case_name, cell(r.actual, decimals), report::fixed(r.thesis, decimals), report::fixed(r.ours, decimals),
-                 percent_error(r.thesis, r.ours), percent_error(r.actual, r.ours)});
+      t.add_row({r.case_name, cell(r.actual, decimals), report::fixed(r.thesis, decimals),
+                 report::fixed(r.ours, decimals), percent_error(r.thesis, r.ours), percent_error(r.actual, r.ours)});
     std::cout << '\n' << t.render();
     if (!figure.statistics_key.empty()) {
-      std::cout << "  against actual values, Eq. 3.35-3.37 [%]:  ours   " << stats_text(validation::our_statistics(figure))
-                << "\n                                            thesis " 
+      std::cout << "  against actual values, Eq. 3.35-3.37 [%]:  ours   "
+                << stats_text(validation::our_statistics(figure))
+                << "\n                                            thesis "
                 << stats_text(validation::thesis_statistics(table.statistics_table, figure.statistics_key))
                 << "  (Table " << table.statistics_table << ")\n";
     }

@@ -19,15 +19,18 @@ int run_vehicle(const ConfigCommandOptions& options) {
     return kExitFailure;
   }
   for (const auto& w : result.priced->warnings) std::cerr << options.config_path << ": warning: " << w << '\n';
-  if (options.json) std::cout << report::vehicle_json(*result.priced).dump(2) << '\n';
-  else std::cout << report::vehicle_text(*result.priced);
+  if (options.json)
+    std::cout << report::vehicle_json(*result.priced).dump(2) << '\n';
+  else
+    std::cout << report::vehicle_text(*result.priced);
   return kExitOk;
 }
 
 }  // namespace
 
 void add_vehicle_command(CLI::App& app) {
-  add_config_command(app, "vehicle", "Build the vehicle of a fully fixed design and report its mass and geometry", run_vehicle, std::make_shared<ConfigCommandOptions>());
+  add_config_command(app, "vehicle", "Build the vehicle of a fully fixed design and report its mass and geometry",
+                     run_vehicle, std::make_shared<ConfigCommandOptions>());
 }
 
 }  // namespace srlv::cli

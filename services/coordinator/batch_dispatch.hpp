@@ -110,7 +110,7 @@ class BatchDispatch {
   BatchTerms terms_;
   std::span<const optim::Vector> batch_;
   std::vector<Chunk> chunks_;
-  std::deque<std::uint32_t> queue_;               // may hold a candidate done since, or twice: skipped when taken
+  std::deque<std::uint32_t> queue_;  // may hold a candidate done since, or twice: skipped when taken
   std::vector<char> done_;
   std::vector<std::set<std::string>> failed_by_;  // the evaluators that answered a candidate with an error
   std::vector<std::uint32_t> held_;               // failed candidates, until one that has not failed them lives

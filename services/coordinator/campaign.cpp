@@ -48,16 +48,17 @@ std::vector<double> island_best(const optim::Archipelago& a) {
 
 optim::ArchipelagoSettings archipelago_settings(const config::Document& doc, const CampaignOptions& o) {
   const auto& c = doc.config().optimizer();
-  if (c.has_algorithm() && c.algorithm() != "DE") doc.fail({{"optimizer"}, {"algorithm"}}, "only DE (differential evolution) drives the first loop");
+  if (c.has_algorithm() && c.algorithm() != "DE")
+    doc.fail({{"optimizer"}, {"algorithm"}}, "only DE (differential evolution) drives the first loop");
   optim::ArchipelagoSettings s;
   s.islands = c.has_islands() ? c.islands() : 4;
   s.migration_interval = c.has_migration_interval() ? c.migration_interval() : 10;
   s.topology = c.topology() == config::FULLY_CONNECTED ? optim::Topology::fully_connected : optim::Topology::ring;
   s.island.population = c.has_population() ? c.population() : 20;
   s.island.variant = !c.has_variant() || c.variant() == config::JDE ? optim::DeVariant::jde
-                     : c.variant() == config::BEST_1_BIN          ? optim::DeVariant::best_1_bin
+                     : c.variant() == config::BEST_1_BIN            ? optim::DeVariant::best_1_bin
                      : c.variant() == config::CURRENT_TO_BEST_1_BIN ? optim::DeVariant::current_to_best_1_bin
-                                                                   : optim::DeVariant::rand_1_bin;
+                                                                    : optim::DeVariant::rand_1_bin;
   if (c.has_f()) s.island.F = c.f();
   if (c.has_cr()) s.island.CR = c.cr();
   s.island.seed = o.seed.value_or(c.has_seed() ? c.seed() : 1);
@@ -86,7 +87,6 @@ std::string duration_text(double seconds) {
   return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-
 }  // namespace
 
 void use_loopback_dds_unless_configured() {
@@ -101,17 +101,19 @@ std::string progress_line(const ProgressEvent& e) {
   using K = ProgressEvent::Kind;
   switch (e.kind) {
     case K::waiting_for_evaluators:
-      return fmt::format("campaign {} on DDS domain {}: waiting for evaluators (srlv-evaluator --campaign {} --domain {})", e.campaign, e.domain,
-                         e.campaign, e.domain);
+      return fmt::format(
+          "campaign {} on DDS domain {}: waiting for evaluators (srlv-evaluator --campaign {} --domain {})", e.campaign,
+          e.domain, e.campaign, e.domain);
     case K::resumed: return fmt::format("resuming at generation {} of {}", e.generation, e.generations);
     case K::return_search: return fmt::format("return: improvisations {:>6}   ", e.evaluations);
     case K::interrupted: return "interrupted: the results are those of the last complete generation";
     case K::finished: return fmt::format("finished: {} evaluations, {} generations", e.evaluations, e.generation);
     case K::generation: break;
   }
-  return fmt::format("gen {:>5}/{}  evals {:>7}  {:>6.0f} ev/s  best {:>14.6g}  price {:>10.0f}  {}  feasible {:>3.0f}%  left {}   ", e.generation,
-                     e.generations, e.evaluations, e.evaluations_per_s, e.best_fitness, e.best_price_per_flight,
-                     e.best_reaches_orbit ? "orbit" : "     ", 100.0 * e.feasible_fraction, duration_text(e.seconds_left));
+  return fmt::format(
+      "gen {:>5}/{}  evals {:>7}  {:>6.0f} ev/s  best {:>14.6g}  price {:>10.0f}  {}  feasible {:>3.0f}%  left {}   ",
+      e.generation, e.generations, e.evaluations, e.evaluations_per_s, e.best_fitness, e.best_price_per_flight,
+      e.best_reaches_orbit ? "orbit" : "     ", 100.0 * e.feasible_fraction, duration_text(e.seconds_left));
 }
 
 TerminalProgress::TerminalProgress(std::ostream& out, std::chrono::seconds every)
@@ -187,20 +189,28 @@ Campaign::Campaign(CampaignOptions options) : s_(std::make_unique<State>()) {
     doc->fail({{"stage"}}, "has no free parameter ({ min: .. max: .. }): nothing to optimise; use srlv simulate");
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   s.threads = o.threads > 0 ? o.threads : cores;
-  s.processes = o.source == EvaluatorSource::threads ? 0 : o.source != EvaluatorSource::local_processes ? 1 : o.processes < 0 ? static_cast<int>(cores) : o.processes;
+  s.processes = o.source == EvaluatorSource::threads           ? 0
+                : o.source != EvaluatorSource::local_processes ? 1
+                : o.processes < 0                              ? static_cast<int>(cores)
+                                                               : o.processes;
   s.out = o.out_dir;
-  if (s.out.empty()) throw config::ConfigError(o.config_path, 0, "--out", o.command + " needs --out DIR (or --resume DIR)");
+  if (s.out.empty())
+    throw config::ConfigError(o.config_path, 0, "--out", o.command + " needs --out DIR (or --resume DIR)");
   prepare_results_folder(s.out);
-  s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", wire::host_name(), getpid(), std::random_device{}()) : o.campaign;  // a nonce: unique
+  s.campaign = o.campaign.empty() ? fmt::format("{}-{}-{:08x}", wire::host_name(), getpid(), std::random_device{}())
+                                  : o.campaign;  // a nonce: unique
   s.dds_settings.claim_id = !o.campaign.empty();
-  if (o.source == EvaluatorSource::external) s.dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
+  if (o.source == EvaluatorSource::external)
+    s.dds_settings.evaluator_wait = std::chrono::minutes(10);  // a scheduler may start them late
   const auto& service = doc->config().service();
   const auto seconds = [&](std::string_view field, double value) {
     if (!(value > 0)) doc->fail({{"service"}, {field}}, "must be positive");
     return std::chrono::milliseconds(static_cast<long>(value * 1000));
   };
-  if (service.has_result_deadline_s()) s.dds_settings.result_deadline = seconds("result_deadline_s", service.result_deadline_s());
-  if (service.has_evaluator_wait_s()) s.dds_settings.evaluator_wait = seconds("evaluator_wait_s", service.evaluator_wait_s());
+  if (service.has_result_deadline_s())
+    s.dds_settings.result_deadline = seconds("result_deadline_s", service.result_deadline_s());
+  if (service.has_evaluator_wait_s())
+    s.dds_settings.evaluator_wait = seconds("evaluator_wait_s", service.evaluator_wait_s());
 }
 
 Campaign::~Campaign() = default;
@@ -225,7 +235,8 @@ struct Evaluators {
 // the checkpoint, all durable after every generation.
 class GenerationFiles {
  public:
-  GenerationFiles(const fs::path& out, bool resume, long generation, std::uint64_t csv_bytes, const std::vector<std::string>& names)
+  GenerationFiles(const fs::path& out, bool resume, long generation, std::uint64_t csv_bytes,
+                  const std::vector<std::string>& names)
       : out_(out), journal_(out, resume, generation) {
     if (resume) {
       fs::resize_file(out / "generations.csv", csv_bytes);
@@ -238,19 +249,23 @@ class GenerationFiles {
     csv_ << '\n';
   }
 
-  void append(const optim::Archipelago& a, const problem::LauncherProblemSettings& settings, const CheckpointHeader& header) {
+  void append(const optim::Archipelago& a, const problem::LauncherProblemSettings& settings,
+              const CheckpointHeader& header) {
     for (std::size_t k = 0; k < a.islands().size(); ++k) {
       const auto& population = a.islands()[k].population();
       for (std::size_t m = 0; m < population.size(); ++m) {
         const auto& member = population[m];
-        csv_ << a.generation() << ',' << k + 1 << ',' << m + 1 << ',' << fmt::format("{:.10g}", member.f.objectives.front()) << ','
-             << member.f.violation << ',' << problem::launcher_case_of(member.f, settings);
+        csv_ << a.generation() << ',' << k + 1 << ',' << m + 1 << ','
+             << fmt::format("{:.10g}", member.f.objectives.front()) << ',' << member.f.violation << ','
+             << problem::launcher_case_of(member.f, settings);
         for (double v : member.x) csv_ << ',' << fmt::format("{:.10g}", v);
         csv_ << '\n';
       }
     }
     csv_.flush();
-    if (!csv_) throw std::runtime_error(fmt::format("cannot write {}: {}", (out_ / "generations.csv").string(), std::strerror(errno)));
+    if (!csv_)
+      throw std::runtime_error(
+          fmt::format("cannot write {}: {}", (out_ / "generations.csv").string(), std::strerror(errno)));
     sync_file(out_ / "generations.csv");
     journal_.append(generation_record(a));
     auto h = header;
@@ -280,7 +295,10 @@ struct Campaign::Run {
   problem::Evaluation best_eval;
 
   Run(const State& state, const ProgressHandler& handler, const std::atomic<bool>* stop_flag)
-      : s(state), on_progress(handler), stop(stop_flag), archipelago(state.launcher->space().bounds(), state.settings) {}
+      : s(state),
+        on_progress(handler),
+        stop(stop_flag),
+        archipelago(state.launcher->space().bounds(), state.settings) {}
 
   bool stopped() const { return stop && stop->load(); }
   ProgressEvent event(ProgressEvent::Kind kind, long evaluations) const {
@@ -306,7 +324,8 @@ struct Campaign::Run {
     evaluators.bus = std::make_unique<wire::Bus>(s.o.domain, s.campaign, wire::Role::coordinator);
     evaluators.bus->publish(wire::ProblemMessage{s.campaign, s.config_text, wire::model_version(), s.config_hash});
     if (s.o.source == EvaluatorSource::local_processes)
-      evaluators.workers = std::make_unique<EvaluatorProcesses>(sibling_executable("srlv-evaluator"), s.processes, s.o.domain, s.campaign);
+      evaluators.workers = std::make_unique<EvaluatorProcesses>(sibling_executable("srlv-evaluator"), s.processes,
+                                                                s.o.domain, s.campaign);
     else if (s.o.source == EvaluatorSource::external)
       publish(event(ProgressEvent::Kind::waiting_for_evaluators, 0));
     evaluators.evaluator = std::make_unique<DdsCampaignEvaluator>(*evaluators.bus, s.campaign, s.dds_settings);
@@ -327,7 +346,8 @@ struct Campaign::Run {
       throw InputError(s.o.config_path + ":0: --resume: " + e.what());
     }
     const auto members = static_cast<std::uint64_t>(s.settings.islands * s.settings.island.population);
-    check_resume_prefix(s.out / "generations.csv", c.generations_csv_bytes(), 1 + static_cast<std::uint64_t>(c.generation()) * members);
+    check_resume_prefix(s.out / "generations.csv", c.generations_csv_bytes(),
+                        1 + static_cast<std::uint64_t>(c.generation()) * members);
     publish(event(ProgressEvent::Kind::resumed, 0));
     return {c.generations_csv_bytes(), c.elapsed_s()};
   }
@@ -348,10 +368,11 @@ struct Campaign::Run {
     const bool orbit = best_eval.fitness_case == problem::FitnessCase::orbit_reached;
     if (evaluators.bus) {
       const auto* dds = evaluators.dds();
-      evaluators.bus->publish(wire::ProgressMessage{s.campaign, archipelago.done() ? "finished" : "running", archipelago.generation(),
-                                                    s.settings.stop.generations, archipelago.evaluations(), rate, best.f.objectives.front(),
-                                                    best_eval.price_per_flight, orbit, feasible_fraction,
-                                                    dds ? static_cast<std::uint32_t>(dds->live_evaluators()) : 0u, best.x, island_best(archipelago)});
+      evaluators.bus->publish(wire::ProgressMessage{
+          s.campaign, archipelago.done() ? "finished" : "running", archipelago.generation(),
+          s.settings.stop.generations, archipelago.evaluations(), rate, best.f.objectives.front(),
+          best_eval.price_per_flight, orbit, feasible_fraction,
+          dds ? static_cast<std::uint32_t>(dds->live_evaluators()) : 0u, best.x, island_best(archipelago)});
     }
     auto e = event(ProgressEvent::Kind::generation, archipelago.evaluations());
     e.evaluations_per_s = rate;
@@ -366,7 +387,8 @@ struct Campaign::Run {
 
   // The first loop (the vehicle and its ascent), from the checkpoint when resuming, to its end or a stop.
   void first_loop(GenerationFiles& files, double elapsed_before_s) {
-    started = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(elapsed_before_s));
+    started =
+        Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(elapsed_before_s));
     auto& evaluator = *evaluators.evaluator;
     while (!archipelago.done() && !stopped()) {
       const auto batch = archipelago.ask();
@@ -374,7 +396,8 @@ struct Campaign::Run {
       int feasible = 0;
       for (const auto& e : evaluator.last()) feasible += e.fitness_case == problem::FitnessCase::orbit_reached;
       const double elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
-      files.append(archipelago, s.launcher->settings(), {.config_text = s.config_text, .seed = s.settings.island.seed, .elapsed_s = elapsed_s});
+      files.append(archipelago, s.launcher->settings(),
+                   {.config_text = s.config_text, .seed = s.settings.island.seed, .elapsed_s = elapsed_s});
       evaluate_best();
       report_generation(batch.size(), feasible);
     }
@@ -414,13 +437,14 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
 
   // Second loop: the first stage's return, when it has free parameters and the ascent separates it.
   const auto best = r.archipelago.best().front();
-  auto search = search_return(s.launcher->filled(best.x),
-                              {.problem = s.doc.get(),
-                               .coupled = s.launcher->settings().coupled_return,
-                               .vehicle_feasible = r.best_eval.fitness_case != problem::FitnessCase::infeasible_vehicle,
-                               .seed = s.settings.island.seed,
-                               .threads = s.threads},
-                              [&](long evaluations) { r.publish(r.event(ProgressEvent::Kind::return_search, evaluations)); });
+  auto search =
+      search_return(s.launcher->filled(best.x),
+                    {.problem = s.doc.get(),
+                     .coupled = s.launcher->settings().coupled_return,
+                     .vehicle_feasible = r.best_eval.fitness_case != problem::FitnessCase::infeasible_vehicle,
+                     .seed = s.settings.island.seed,
+                     .threads = s.threads},
+                    [&](long evaluations) { r.publish(r.event(ProgressEvent::Kind::return_search, evaluations)); });
   const auto written = write_results_folder(s.out, r.answer(std::move(search)));
 
   checkpoint::ResultArchive archive;  // results.pb: the whole campaign, also after a resume
@@ -436,7 +460,8 @@ CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atom
   finished.best_price_per_flight = r.best_eval.price_per_flight;
   finished.best_reaches_orbit = r.best_eval.fitness_case == problem::FitnessCase::orbit_reached;
   r.publish(finished);
-  r.evaluators.workers.reset();  // the results are written: stop the evaluator processes (SIGTERM, then SIGKILL after 3 s)
+  r.evaluators.workers
+      .reset();  // the results are written: stop the evaluator processes (SIGTERM, then SIGKILL after 3 s)
   r.evaluators.bus.reset();
   return {written.optimum, written.summary, interrupted};
 }

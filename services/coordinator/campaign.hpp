@@ -37,12 +37,13 @@ struct CampaignOptions {
   std::string out_dir;      // the results folder
   bool resume = false;      // continue from out_dir/checkpoint.pb (same config and seed)
   EvaluatorSource source = EvaluatorSource::local_processes;
-  int processes = -1;        // local_processes: how many (-1: one per core)
-  int domain = 0;            // DDS domain id
-  unsigned threads = 0;      // threads of the in-process evaluation and of the return search (0: one per core; at most kMaxCampaignThreads)
-  std::string campaign;      // DDS campaign id (its partition); empty: host-pid-seed
-  std::optional<std::uint64_t> seed;  // overrides optimizer.seed
-  std::optional<int> generations;     // overrides optimizer.generations
+  int processes = -1;    // local_processes: how many (-1: one per core)
+  int domain = 0;        // DDS domain id
+  unsigned threads = 0;  // threads of the in-process evaluation and of the return search (0: one per core; at most
+                         // kMaxCampaignThreads)
+  std::string campaign;  // DDS campaign id (its partition); empty: host-pid-seed
+  std::optional<std::uint64_t> seed;      // overrides optimizer.seed
+  std::optional<int> generations;         // overrides optimizer.generations
   std::string command = "srlv optimize";  // named in optimum.pbtxt's header
 };
 

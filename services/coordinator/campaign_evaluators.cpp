@@ -31,12 +31,15 @@ void DdsCampaignEvaluator::check_ownership(bool claiming) {
   bus_.take_problems([&](wire::ProblemMessage&& p) {
     if (!p.alive || p.campaign != campaign_ || p.coordinator == bus_.coordinator_id()) return;
     if (claiming)
-      throw InputError("--campaign:0: --campaign: " +
-                       fmt::format("campaign {} is owned by a live coordinator ({}): choose another id, or stop that one", campaign_,
-                                   p.coordinator));
+      throw InputError(
+          "--campaign:0: --campaign: " +
+          fmt::format("campaign {} is owned by a live coordinator ({}): choose another id, or stop that one", campaign_,
+                      p.coordinator));
     if (++foreign_problems_ <= 5)
-      spdlog::warn("campaign {}: another participant ({}) published a problem for this campaign: ignored (evaluators serve the owner)",
-                   campaign_, p.coordinator);
+      spdlog::warn(
+          "campaign {}: another participant ({}) published a problem for this campaign: ignored (evaluators serve the "
+          "owner)",
+          campaign_, p.coordinator);
   });
 }
 
@@ -71,8 +74,12 @@ std::vector<optim::Fitness> DdsCampaignEvaluator::evaluate(std::span<const optim
   check_ownership(claiming);
   wait_for_evaluators(claiming);
   BatchDispatch dispatch(registry_,
-                         {.campaign = campaign_, .batch = batch_, .problem_hash = problem_hash(), .owner = bus_.nonce(),
-                          .objectives = expected_objectives_, .result_deadline = settings_.result_deadline,
+                         {.campaign = campaign_,
+                          .batch = batch_,
+                          .problem_hash = problem_hash(),
+                          .owner = bus_.nonce(),
+                          .objectives = expected_objectives_,
+                          .result_deadline = settings_.result_deadline,
                           .evaluator_wait = settings_.evaluator_wait},
                          batch, Clock::now());
   const ChunkLink link{.matched = [&](const std::string& id) { return bus_.assignment_reader_matched(id); },

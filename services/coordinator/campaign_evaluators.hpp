@@ -27,7 +27,8 @@ class CampaignEvaluator : public optim::BatchEvaluator {
 
 class ThreadCampaignEvaluator final : public CampaignEvaluator {
  public:
-  ThreadCampaignEvaluator(const problem::LauncherProblem& problem, unsigned threads) : problem_(problem), pool_(threads) {}
+  ThreadCampaignEvaluator(const problem::LauncherProblem& problem, unsigned threads)
+      : problem_(problem), pool_(threads) {}
   std::vector<optim::Fitness> evaluate(std::span<const optim::Vector> batch) override;
 
  private:
@@ -36,10 +37,10 @@ class ThreadCampaignEvaluator final : public CampaignEvaluator {
 };
 
 struct DdsSettings {
-  std::chrono::milliseconds result_deadline{10000};   // an assignment unanswered this long is sent again
-  std::chrono::milliseconds evaluator_wait{60000};    // how long to wait for a first evaluator
-  std::uint64_t problem_hash = 0;                     // the Problem's config_hash: in every Assignment, checked in every Result
-  bool claim_id = true;                               // watch for another owner of the id (a generated id, with its nonce, needs not)
+  std::chrono::milliseconds result_deadline{10000};  // an assignment unanswered this long is sent again
+  std::chrono::milliseconds evaluator_wait{60000};   // how long to wait for a first evaluator
+  std::uint64_t problem_hash = 0;  // the Problem's config_hash: in every Assignment, checked in every Result
+  bool claim_id = true;            // watch for another owner of the id (a generated id, with its nonce, needs not)
 };
 
 // Sends each batch's candidates to the live evaluators in chunks, each chunk in the evaluator's own

@@ -26,7 +26,8 @@ checkpoint::Checkpoint checkpoint_message(const optim::Archipelago& archipelago,
 optim::Archipelago::State state_of(const checkpoint::Checkpoint& c);
 
 // DIR/checkpoint.pb, durably: a kill or a full disk at any moment leaves the last complete checkpoint.
-void write_checkpoint(const std::filesystem::path& dir, const optim::Archipelago& archipelago, const CheckpointHeader& header);
+void write_checkpoint(const std::filesystem::path& dir, const optim::Archipelago& archipelago,
+                      const CheckpointHeader& header);
 
 // The generation's populations, for the result journal.
 checkpoint::GenerationRecord generation_record(const optim::Archipelago& archipelago);

@@ -81,17 +81,20 @@ void sync_file(const fs::path& path) {
 void check_resume_prefix(const fs::path& path, std::uint64_t bytes, std::uint64_t lines) {
   const auto refuse = [&](const std::string& why) { throw InputError(path.string() + ":0: --resume: " + why); };
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) refuse(fmt::format("cannot read it ({}): the folder does not match its checkpoint", std::strerror(errno)));
+  if (::stat(path.c_str(), &st) != 0)
+    refuse(fmt::format("cannot read it ({}): the folder does not match its checkpoint", std::strerror(errno)));
   if (!S_ISREG(st.st_mode)) refuse("not a regular file");
   if (static_cast<std::uint64_t>(st.st_size) < bytes)
-    refuse(fmt::format("{} bytes, the checkpoint counts {}: the folder does not match its checkpoint", st.st_size, bytes));
+    refuse(
+        fmt::format("{} bytes, the checkpoint counts {}: the folder does not match its checkpoint", st.st_size, bytes));
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) refuse(fmt::format("cannot open it: {}", std::strerror(errno)));
   std::uint64_t seen = 0, newlines = 0;
   char last = '\n';
   char buffer[65536];
   while (seen < bytes) {
-    const ssize_t n = ::read(fd, buffer, static_cast<std::size_t>(std::min<std::uint64_t>(sizeof buffer, bytes - seen)));
+    const ssize_t n =
+        ::read(fd, buffer, static_cast<std::size_t>(std::min<std::uint64_t>(sizeof buffer, bytes - seen)));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     for (ssize_t i = 0; i < n; ++i) {
@@ -106,31 +109,36 @@ void check_resume_prefix(const fs::path& path, std::uint64_t bytes, std::uint64_
   }
   ::close(fd);
   if (seen != bytes || last != '\n' || newlines != lines)
-    refuse(fmt::format("its first {} bytes hold {} lines, the checkpoint's generations {}: the folder does not match its checkpoint", bytes,
-                       newlines, lines));
+    refuse(fmt::format(
+        "its first {} bytes hold {} lines, the checkpoint's generations {}: the folder does not match its checkpoint",
+        bytes, newlines, lines));
 }
 
-ResultJournal::ResultJournal(const fs::path& dir, bool resume, long checkpointed_generation) : path_(dir / "results.journal") {
+ResultJournal::ResultJournal(const fs::path& dir, bool resume, long checkpointed_generation)
+    : path_(dir / "results.journal") {
   std::uint64_t keep = 0;  // bytes of the records of generations 1..checkpointed_generation
   if (resume) {
     const auto refuse = [&](const std::string& why) { throw InputError(path_.string() + ":0: --resume: " + why); };
     std::string bytes;
     {
       const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
-      if (fd < 0) refuse(fmt::format("cannot read it ({}): the folder does not match its checkpoint", std::strerror(errno)));
+      if (fd < 0)
+        refuse(fmt::format("cannot read it ({}): the folder does not match its checkpoint", std::strerror(errno)));
       char buffer[65536];
       ssize_t n;
       while ((n = ::read(fd, buffer, sizeof buffer)) > 0) bytes.append(buffer, static_cast<std::size_t>(n));
       ::close(fd);
     }
-    google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(bytes.data()), static_cast<int>(bytes.size()));
+    google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                              static_cast<int>(bytes.size()));
     long expected = 1;
     while (expected <= checkpointed_generation) {
       std::uint32_t length = 0;
       checkpoint::GenerationRecord record;
       const auto limit_start = in.CurrentPosition();
-      if (in.ReadTag() != google::protobuf::internal::WireFormatLite::MakeTag(kGenerationsField,
-                                                                              google::protobuf::internal::WireFormatLite::WIRETYPE_LENGTH_DELIMITED) ||
+      if (in.ReadTag() !=
+              google::protobuf::internal::WireFormatLite::MakeTag(
+                  kGenerationsField, google::protobuf::internal::WireFormatLite::WIRETYPE_LENGTH_DELIMITED) ||
           !in.ReadVarint32(&length))
         refuse(fmt::format("holds {} generations, the checkpoint {}", expected - 1, checkpointed_generation));
       const auto limit = in.PushLimit(static_cast<int>(length));
@@ -143,7 +151,8 @@ ResultJournal::ResultJournal(const fs::path& dir, bool resume, long checkpointed
   }
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (resume ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) fail("create", path_, errno);
-  if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0 || ::lseek(fd_, static_cast<off_t>(keep), SEEK_SET) < 0) fail("truncate", path_, errno);
+  if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0 || ::lseek(fd_, static_cast<off_t>(keep), SEEK_SET) < 0)
+    fail("truncate", path_, errno);
 }
 
 ResultJournal::~ResultJournal() {
@@ -155,8 +164,8 @@ void ResultJournal::append(const checkpoint::GenerationRecord& record) {
   {
     google::protobuf::io::StringOutputStream stream(&bytes);
     google::protobuf::io::CodedOutputStream out(&stream);
-    out.WriteTag(google::protobuf::internal::WireFormatLite::MakeTag(kGenerationsField,
-                                                                     google::protobuf::internal::WireFormatLite::WIRETYPE_LENGTH_DELIMITED));
+    out.WriteTag(google::protobuf::internal::WireFormatLite::MakeTag(
+        kGenerationsField, google::protobuf::internal::WireFormatLite::WIRETYPE_LENGTH_DELIMITED));
     out.WriteVarint32(static_cast<std::uint32_t>(record.ByteSizeLong()));
     if (!record.SerializeToCodedStream(&out)) fail("serialise a record for", path_, EINVAL);
   }

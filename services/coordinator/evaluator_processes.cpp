@@ -15,7 +15,8 @@ namespace srlv::coordinator {
 
 using Clock = std::chrono::steady_clock;
 
-EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain, const std::vector<std::string>& campaigns,
+EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count, int domain,
+                                       const std::vector<std::string>& campaigns,
                                        const std::vector<std::string>& extra) {
   const pid_t parent = getpid();
   const std::string d = std::to_string(domain);
@@ -23,7 +24,8 @@ EvaluatorProcesses::EvaluatorProcesses(const std::string& executable, int count,
   std::vector<std::string> words{executable};
   for (const auto& c : campaigns) words.insert(words.end(), {"--campaign", c});
   words.insert(words.end(), {"--domain", d, "--threads", "1"});
-  if (!wire::security_dir().empty()) words.insert(words.end(), {"--security", wire::security_dir()});  // with the evaluator's identity
+  if (!wire::security_dir().empty())
+    words.insert(words.end(), {"--security", wire::security_dir()});  // with the evaluator's identity
   words.insert(words.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());

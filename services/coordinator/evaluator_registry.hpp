@@ -42,9 +42,9 @@ class EvaluatorRegistry {
   using Clock = std::chrono::steady_clock;
 
   struct Peer {
-    wire::Sender sender = 0;      // the participant bound to this evaluator id
-    std::uint32_t capacity = 1;   // clamped to kMaxEvaluatorCapacity
-    std::uint32_t weight = 1;     // candidates per turn now (0: tripped; capacity and recovery are at least 1)
+    wire::Sender sender = 0;     // the participant bound to this evaluator id
+    std::uint32_t capacity = 1;  // clamped to kMaxEvaluatorCapacity
+    std::uint32_t weight = 1;    // candidates per turn now (0: tripped; capacity and recovery are at least 1)
     bool tripped() const { return weight == 0; }
     bool matched = false;         // its assignment reader has matched (or was given the match wait)
     std::uint32_t in_flight = 0;  // chunks it holds in this batch

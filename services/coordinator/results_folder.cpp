@@ -37,14 +37,19 @@ nlohmann::json optimum_json(const CampaignAnswer& a, const nlohmann::json& param
           {"wall_time_s", a.wall_time_s}};
 }
 
-std::string summary_text(const CampaignAnswer& a, const nlohmann::json& parameters, const std::optional<report::PricedDesign>& priced) {
+std::string summary_text(const CampaignAnswer& a, const nlohmann::json& parameters,
+                         const std::optional<report::PricedDesign>& priced) {
   const auto& e = a.evaluation;
-  std::string summary = fmt::format("{}: {} evaluations, {} generations, seed {}, {} threads, {:.1f} s\n\n", a.command, a.evaluations,
-                                    a.generations, a.seed, a.threads, a.wall_time_s);
-  summary += fmt::format("fitness {:.10g} (case {}: {})\n", a.best.f.objectives.front(), static_cast<int>(e.fitness_case), e.reason);
-  if (priced) summary += fmt::format("price per flight {:.0f} {}, GTOW {:.0f} kg\n", e.price_per_flight, priced->money.unit(), e.gtow_kg);
+  std::string summary = fmt::format("{}: {} evaluations, {} generations, seed {}, {} threads, {:.1f} s\n\n", a.command,
+                                    a.evaluations, a.generations, a.seed, a.threads, a.wall_time_s);
+  summary += fmt::format("fitness {:.10g} (case {}: {})\n", a.best.f.objectives.front(),
+                         static_cast<int>(e.fitness_case), e.reason);
+  if (priced)
+    summary += fmt::format("price per flight {:.0f} {}, GTOW {:.0f} kg\n", e.price_per_flight, priced->money.unit(),
+                           e.gtow_kg);
   summary += "\nparameters:\n";
-  for (const auto& [name, value] : parameters.items()) summary += fmt::format("  {:<45} {:.6g}\n", name, value.get<double>());
+  for (const auto& [name, value] : parameters.items())
+    summary += fmt::format("  {:<45} {:.6g}\n", name, value.get<double>());
   return summary;
 }
 
@@ -93,10 +98,12 @@ WrittenResults write_results_folder(const fs::path& out, const CampaignAnswer& a
     write_text(out / "cost.json", json.dump(2));
   }
   std::string reason;
-  const auto flight = unbuildable.empty()
-                          ? unless_unbuildable([&] { return report::fly_design(*optimum_doc, (out / "flight").string(), &reason); })
-                          : std::nullopt;
-  if (!unbuildable.empty()) result["reason"] = a.evaluation.reason.empty() ? unbuildable : a.evaluation.reason + "; " + unbuildable;
+  const auto flight =
+      unbuildable.empty()
+          ? unless_unbuildable([&] { return report::fly_design(*optimum_doc, (out / "flight").string(), &reason); })
+          : std::nullopt;
+  if (!unbuildable.empty())
+    result["reason"] = a.evaluation.reason.empty() ? unbuildable : a.evaluation.reason + "; " + unbuildable;
   if (flight) {
     write_text(out / "flight.txt", report::flight_text(*flight));
     write_text(out / "flight.json", report::flight_json(*flight).dump(2));

@@ -17,11 +17,11 @@
 namespace srlv::coordinator {
 
 struct CampaignAnswer {
-  std::string command, config_path;   // named in optimum.pbtxt's header and the summary
-  optim::Member best;                 // the first loop's best member
-  std::vector<std::string> names;     // of the first loop's design vector
-  problem::Evaluation evaluation;     // the coordinator's own evaluation of `best`
-  ReturnSearchResult search;          // the return, and the optimum with every parameter fixed
+  std::string command, config_path;  // named in optimum.pbtxt's header and the summary
+  optim::Member best;                // the first loop's best member
+  std::vector<std::string> names;    // of the first loop's design vector
+  problem::Evaluation evaluation;    // the coordinator's own evaluation of `best`
+  ReturnSearchResult search;         // the return, and the optimum with every parameter fixed
   long evaluations = 0, generations = 0;
   std::uint64_t seed = 0;
   unsigned threads = 0;

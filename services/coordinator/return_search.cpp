@@ -11,7 +11,8 @@ namespace srlv::coordinator {
 
 optim::IhsSettings harmony_settings(const config::Document& doc, std::uint64_t seed) {
   const auto& c = doc.config().reuse_optimizer();
-  if (c.has_algorithm() && c.algorithm() != "IHS") doc.fail({{"reuse_optimizer"}, {"algorithm"}}, "only IHS (improved harmony search) drives the second loop");
+  if (c.has_algorithm() && c.algorithm() != "IHS")
+    doc.fail({{"reuse_optimizer"}, {"algorithm"}}, "only IHS (improved harmony search) drives the second loop");
   optim::IhsSettings s;
   if (c.has_memory_size()) s.memory_size = c.memory_size();
   s.improvisations = c.has_improvisations() ? c.improvisations() : 2000;
@@ -25,7 +26,8 @@ optim::IhsSettings harmony_settings(const config::Document& doc, std::uint64_t s
   return s;
 }
 
-ReturnSearchResult search_return(config::Config optimum, const ReturnSearchInputs& in, const std::function<void(long)>& on_improvisations) {
+ReturnSearchResult search_return(config::Config optimum, const ReturnSearchInputs& in,
+                                 const std::function<void(long)>& on_improvisations) {
   ReturnSearchResult r;
   const auto filled_doc = config::Document::from_config(optimum, in.problem->file_name());
   const problem::DesignSpace space(*filled_doc, problem::Scope::return_trajectory, {"landing_burn_start_altitude_m"});
@@ -39,8 +41,11 @@ ReturnSearchResult search_return(config::Config optimum, const ReturnSearchInput
       optim::run(ihs, evaluator, [&](const optim::Algorithm& a) { on_improvisations(a.evaluations()); });
       // From the front, the landing closest to the requirements: altitude (m) + speed (m/s) + distance (km).
       r.front = ihs.best();
-      const auto score = [](const optim::Member& m) { return m.f.objectives[0] + m.f.objectives[1] + m.f.objectives[2] / 1000; };
-      const auto chosen = *std::min_element(r.front.begin(), r.front.end(), [&](const auto& a, const auto& b) { return score(a) < score(b); });
+      const auto score = [](const optim::Member& m) {
+        return m.f.objectives[0] + m.f.objectives[1] + m.f.objectives[2] / 1000;
+      };
+      const auto chosen = *std::min_element(r.front.begin(), r.front.end(),
+                                            [&](const auto& a, const auto& b) { return score(a) < score(b); });
       r.reuse_vector = chosen.x;
       r.values = chosen.x;
       r.optimum = reuse.filled(chosen.x);
@@ -52,9 +57,11 @@ ReturnSearchResult search_return(config::Config optimum, const ReturnSearchInput
   if (in.coupled || space.size() == 0) return r;  // nothing left free (the coupled vector held the return)
   // No second loop: the return's free parameters at the middle of their bounds, to fly the optimum.
   std::vector<double> middle;
-  for (std::size_t i = 0; i < space.size(); ++i) middle.push_back((space.bounds().lower[i] + space.bounds().upper[i]) / 2);
+  for (std::size_t i = 0; i < space.size(); ++i)
+    middle.push_back((space.bounds().lower[i] + space.bounds().upper[i]) / 2);
   r.optimum = space.fill(r.optimum, middle);
-  if (r.note.empty()) r.note = "no return optimised (an expendable or infeasible optimum): its free parameters are at mid-range";
+  if (r.note.empty())
+    r.note = "no return optimised (an expendable or infeasible optimum): its free parameters are at mid-range";
   return r;
 }
 

@@ -23,12 +23,12 @@ struct ReturnSearchInputs {
 };
 
 struct ReturnSearchResult {
-  config::Config optimum;                  // the first loop's optimum with the return's parameters fixed
-  std::vector<double> reuse_vector;        // the landing chosen (empty: no search ran)
-  std::vector<std::string> names;          // of the return's free parameters
-  std::vector<double> values;              // the values chosen (empty: no search ran; they are then at mid-range)
-  std::vector<optim::Member> front;        // the search's Pareto front (empty: no search ran)
-  std::string note;                        // why no search ran, when it did not
+  config::Config optimum;            // the first loop's optimum with the return's parameters fixed
+  std::vector<double> reuse_vector;  // the landing chosen (empty: no search ran)
+  std::vector<std::string> names;    // of the return's free parameters
+  std::vector<double> values;        // the values chosen (empty: no search ran; they are then at mid-range)
+  std::vector<optim::Member> front;  // the search's Pareto front (empty: no search ran)
+  std::string note;                  // why no search ran, when it did not
 };
 
 // IHS settings of the config's reuse_optimizer block (bad input throws config::ConfigError).

@@ -48,7 +48,8 @@ json read_json(const fs::path& path) {
 // The study's one progress view: campaigns done, running, queued, and the best so far of each.
 class StudyProgress {
  public:
-  StudyProgress(const std::vector<std::string>& names, bool quiet) : names_(names), quiet_(quiet), state_(names.size(), "queued"), best_(names.size()) {}
+  StudyProgress(const std::vector<std::string>& names, bool quiet)
+      : names_(names), quiet_(quiet), state_(names.size(), "queued"), best_(names.size()) {}
   void set_state(std::size_t k, const std::string& state) {
     std::lock_guard lock(mutex_);
     state_[k] = state;
@@ -57,7 +58,8 @@ class StudyProgress {
   void on_event(std::size_t k, const coordinator::ProgressEvent& e) {
     std::lock_guard lock(mutex_);
     if (e.kind == coordinator::ProgressEvent::Kind::generation)
-      best_[k] = fmt::format("{} {}/{} {:.0f}{}", names_[k], e.generation, e.generations, e.best_price_per_flight, e.best_reaches_orbit ? " orbit" : "");
+      best_[k] = fmt::format("{} {}/{} {:.0f}{}", names_[k], e.generation, e.generations, e.best_price_per_flight,
+                             e.best_reaches_orbit ? " orbit" : "");
     else if (e.kind == coordinator::ProgressEvent::Kind::return_search)
       best_[k] = fmt::format("{} return {}", names_[k], e.evaluations);
     draw(false);
@@ -80,7 +82,9 @@ class StudyProgress {
       ++count[state_[k]];
       if (state_[k] == "running" && !best_[k].empty()) running += " | " + best_[k];
     }
-    std::cerr << fmt::format("\rstudy: {} done, {} running, {} queued{}   ", count["done"], count["running"], count["queued"], running) << std::flush;
+    std::cerr << fmt::format("\rstudy: {} done, {} running, {} queued{}   ", count["done"], count["running"],
+                             count["queued"], running)
+              << std::flush;
     drawn_ = true;
   }
   std::mutex mutex_;
@@ -104,7 +108,9 @@ json row_of(const study::PlannedVariant& v, const fs::path& dir) {
     std::getline(e, why);
     row["error"] = why;
   }
-  const auto get = [](const json& j, const char* a, const char* b) { return j.is_object() && j.contains(a) && j[a].contains(b) ? j[a][b] : json(nullptr); };
+  const auto get = [](const json& j, const char* a, const char* b) {
+    return j.is_object() && j.contains(a) && j[a].contains(b) ? j[a][b] : json(nullptr);
+  };
   row["price_per_flight"] = get(vehicle, "cost", "price_per_flight");
   row["price_per_kg"] = get(vehicle, "cost", "price_per_kg");
   row["currency"] = optimum.is_object() && optimum.contains("currency") ? optimum["currency"] : json(nullptr);
@@ -113,8 +119,12 @@ json row_of(const study::PlannedVariant& v, const fs::path& dir) {
   json stages = json::array();
   if (vehicle.is_object() && vehicle.contains("stages"))
     for (const auto& s : vehicle["stages"])
-      stages.push_back({{"thrust_vac_N", s["thrust_vac_N"]}, {"engine_mass_kg", s["engine_mass_kg"]}, {"propellant_mass_kg", s["propellant_mass_kg"]},
-                        {"length_m", s["length_m"]}, {"inert_mass_kg", s["inert_mass_kg"]}, {"tfu_cost", s["tfu_cost"]}});
+      stages.push_back({{"thrust_vac_N", s["thrust_vac_N"]},
+                        {"engine_mass_kg", s["engine_mass_kg"]},
+                        {"propellant_mass_kg", s["propellant_mass_kg"]},
+                        {"length_m", s["length_m"]},
+                        {"inert_mass_kg", s["inert_mass_kg"]},
+                        {"tfu_cost", s["tfu_cost"]}});
   row["stages"] = stages;
   row["fitness"] = optimum.is_object() ? optimum["fitness"][0] : json(nullptr);
   row["orbit_reached"] = get(flight, "ascent", "orbit_reached");
@@ -123,18 +133,21 @@ json row_of(const study::PlannedVariant& v, const fs::path& dir) {
   row["landing_distance_m"] = reusable ? flight["descent"]["landing_distance_m"] : json(nullptr);
   json ret = json::object();
   if (reusable)
-    for (const char* f : {"boostback_time_s", "reentry_start_altitude_m", "reentry_end_altitude_m", "landing_burn_start_altitude_m"}) ret[f] = flight["descent"][f];
+    for (const char* f :
+         {"boostback_time_s", "reentry_start_altitude_m", "reentry_end_altitude_m", "landing_burn_start_altitude_m"})
+      ret[f] = flight["descent"][f];
   row["return"] = ret;
   json violations = json::array();
   for (const char* phase : {"ascent", "descent"})
     if (flight.is_object() && flight.contains(phase))
-      for (const auto& x : flight[phase]["violations"]) violations.push_back(std::string(phase) + ":" + x["constraint"].get<std::string>());
+      for (const auto& x : flight[phase]["violations"])
+        violations.push_back(std::string(phase) + ":" + x["constraint"].get<std::string>());
   row["violations"] = violations;
   return row;
 }
 
-// Ranked (orbit reached and landed first, then orbit reached, then by price per flight), with each reusable row's expendable
-// counterpart: the variant with the same overrides but reuse.mode EXPENDABLE.
+// Ranked (orbit reached and landed first, then orbit reached, then by price per flight), with each reusable row's
+// expendable counterpart: the variant with the same overrides but reuse.mode EXPENDABLE.
 json table_of(const std::vector<study::PlannedVariant>& variants, const fs::path& out) {
   std::vector<json> rows;
   for (const auto& v : variants) rows.push_back(row_of(v, out / "variants" / v.name));
@@ -148,17 +161,21 @@ json table_of(const std::vector<study::PlannedVariant>& variants, const fs::path
     r["expendable_counterpart"] = nullptr;
     if (mode == "EXPENDABLE" || !r["landed"].is_boolean()) continue;
     for (const auto& o : rows)
-      if (o["overrides"].value("reuse.mode", std::string()) == "EXPENDABLE" && key(o["overrides"]) == key(r["overrides"])) {
+      if (o["overrides"].value("reuse.mode", std::string()) == "EXPENDABLE" &&
+          key(o["overrides"]) == key(r["overrides"])) {
         json c = {{"name", o["name"]}, {"price_per_flight", o["price_per_flight"]}};
         if (r["price_per_flight"].is_number() && o["price_per_flight"].is_number())
-          c["reuse_price_change_pct"] = 100.0 * (r["price_per_flight"].get<double>() / o["price_per_flight"].get<double>() - 1.0);
+          c["reuse_price_change_pct"] =
+              100.0 * (r["price_per_flight"].get<double>() / o["price_per_flight"].get<double>() - 1.0);
         r["expendable_counterpart"] = c;
       }
   }
   // A reusable design whose first stage does not come back has not done its mission, however cheap:
   // the designs that reach the orbit and (when reusable) land come first, then those that only reach
   // the orbit, each group by price.
-  const auto mission_met = [](const json& r) { return r["orbit_reached"] == true && (r["landed"].is_null() || r["landed"] == true); };
+  const auto mission_met = [](const json& r) {
+    return r["orbit_reached"] == true && (r["landed"].is_null() || r["landed"] == true);
+  };
   std::stable_sort(rows.begin(), rows.end(), [&](const json& a, const json& b) {
     if (mission_met(a) != mission_met(b)) return mission_met(a);
     const bool oa = a["orbit_reached"] == true, ob = b["orbit_reached"] == true;
@@ -181,16 +198,20 @@ std::string cell(const json& v) {
 void write_tables(const json& rows, const std::string& study_file, const std::string& name, const fs::path& out) {
   std::size_t stages = 0;
   for (const auto& r : rows) stages = std::max(stages, r["stages"].size());
-  const std::vector<std::string> top{"rank", "name", "price_per_flight", "price_per_kg", "currency", "year", "gtow_kg", "inert_mass_kg", "fairing_mass_kg",
-                                     "length_m", "orbit_reached", "landed", "landing_distance_m", "fitness"};
-  const std::vector<std::string> per_stage{"thrust_vac_N", "engine_mass_kg", "propellant_mass_kg", "length_m", "inert_mass_kg", "tfu_cost"};
-  const std::vector<std::string> ret{"boostback_time_s", "reentry_start_altitude_m", "reentry_end_altitude_m", "landing_burn_start_altitude_m"};
+  const std::vector<std::string> top{"rank",          "name",    "price_per_flight",   "price_per_kg",    "currency",
+                                     "year",          "gtow_kg", "inert_mass_kg",      "fairing_mass_kg", "length_m",
+                                     "orbit_reached", "landed",  "landing_distance_m", "fitness"};
+  const std::vector<std::string> per_stage{"thrust_vac_N", "engine_mass_kg", "propellant_mass_kg",
+                                           "length_m",     "inert_mass_kg",  "tfu_cost"};
+  const std::vector<std::string> ret{"boostback_time_s", "reentry_start_altitude_m", "reentry_end_altitude_m",
+                                     "landing_burn_start_altitude_m"};
   std::ofstream csv(out / "study.csv");
   for (const auto& c : top) csv << c << ',';
   for (std::size_t s = 0; s < stages; ++s)
     for (const auto& c : per_stage) csv << fmt::format("stage{}_{},", s + 1, c);
   for (const auto& c : ret) csv << "return_" << c << ',';
-  csv << "violations,expendable_counterpart,counterpart_price_per_flight,reuse_price_change_pct,overrides,results_dir\n";
+  csv << "violations,expendable_counterpart,counterpart_price_per_flight,reuse_price_change_pct,overrides,results_"
+         "dir\n";
   for (const auto& r : rows) {
     for (const auto& c : top) csv << cell(r[c]) << ',';
     for (std::size_t s = 0; s < stages; ++s)
@@ -204,24 +225,37 @@ void write_tables(const json& rows, const std::string& study_file, const std::st
     for (const auto& v : r["violations"]) join(violations, v.get<std::string>());
     for (const auto& [path, value] : r["overrides"].items()) join(overrides, path + "=" + value.get<std::string>());
     const auto& c = r["expendable_counterpart"];
-    csv << violations << ',' << (c.is_null() ? "" : cell(c["name"])) << ',' << (c.is_null() ? "" : cell(c["price_per_flight"])) << ','
-        << (c.is_null() ? "" : cell(c.value("reuse_price_change_pct", json(nullptr)))) << ",\"" << overrides << "\"," << cell(r["results_dir"]) << '\n';
+    csv << violations << ',' << (c.is_null() ? "" : cell(c["name"])) << ','
+        << (c.is_null() ? "" : cell(c["price_per_flight"])) << ','
+        << (c.is_null() ? "" : cell(c.value("reuse_price_change_pct", json(nullptr)))) << ",\"" << overrides << "\","
+        << cell(r["results_dir"]) << '\n';
   }
   const json document = {{"study", name}, {"variants", rows}};
   std::ofstream(out / "study.json") << document.dump(2) << '\n';
   std::ofstream md(out / "study.md");
-  md << "# Study: " << (name.empty() ? study_file : name) << "\n\nMoney in thousands of each variant's currency and year (`currency`, `year` in study.csv); "
-     << "ranked: the designs that reach the orbit and land (a reusable one) first, then those that only reach the orbit, each by price per flight.\n\n"
-     << "| rank | variant | price per flight | price per kg | GTOW [kg] | orbit | landed | landing error [m] | vs expendable counterpart |\n"
+  md << "# Study: " << (name.empty() ? study_file : name)
+     << "\n\nMoney in thousands of each variant's currency and year (`currency`, `year` in study.csv); "
+     << "ranked: the designs that reach the orbit and land (a reusable one) first, then those that only reach the "
+        "orbit, each by price per flight.\n\n"
+     << "| rank | variant | price per flight | price per kg | GTOW [kg] | orbit | landed | landing error [m] | vs "
+        "expendable counterpart |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    const auto number = [&](const json& v, const char* f) { return v.is_number() ? fmt::format(fmt::runtime(f), v.get<double>()) : std::string("-"); };
+    const auto number = [&](const json& v, const char* f) {
+      return v.is_number() ? fmt::format(fmt::runtime(f), v.get<double>()) : std::string("-");
+    };
     const auto& c = r["expendable_counterpart"];
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r["rank"].get<std::size_t>(), r["name"].get<std::string>(),
-                      number(r["price_per_flight"], "{:.0f}"), number(r["price_per_kg"], "{:.1f}"), number(r["gtow_kg"], "{:.0f}"),
-                      r["orbit_reached"] == true ? "yes" : "no", r["landed"].is_null() ? "-" : r["landed"] == true ? "yes" : "no",
-                      number(r["landing_distance_m"], "{:.0f}"),
-                      c.is_null() ? std::string("-") : fmt::format("{} ({})", number(c.value("reuse_price_change_pct", json(nullptr)), "{:+.1f} %"), cell(c["name"])));
+    md << fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r["rank"].get<std::size_t>(), r["name"].get<std::string>(),
+        number(r["price_per_flight"], "{:.0f}"), number(r["price_per_kg"], "{:.1f}"), number(r["gtow_kg"], "{:.0f}"),
+        r["orbit_reached"] == true ? "yes" : "no",
+        r["landed"].is_null() ? "-"
+        : r["landed"] == true ? "yes"
+                              : "no",
+        number(r["landing_distance_m"], "{:.0f}"),
+        c.is_null() ? std::string("-")
+                    : fmt::format("{} ({})", number(c.value("reuse_price_change_pct", json(nullptr)), "{:+.1f} %"),
+                                  cell(c["name"])));
   }
 }
 
@@ -243,8 +277,8 @@ struct PreparedStudy {
   std::vector<std::string> ids, names;
 };
 
-PreparedStudy prepare_campaigns(const StudyOptions& o, const StudySource& source, const study::StudyPlan& plan, const fs::path& out,
-                                bool resume) {
+PreparedStudy prepare_campaigns(const StudyOptions& o, const StudySource& source, const study::StudyPlan& plan,
+                                const fs::path& out, bool resume) {
   const auto generations = o.generations ? o.generations : plan.generations;
   const std::string prefix = fmt::format("study-{}-{}", wire::host_name(), getpid());
   PreparedStudy p;
@@ -258,10 +292,14 @@ PreparedStudy prepare_campaigns(const StudyOptions& o, const StudySource& source
     if (generations) config.mutable_optimizer()->set_generations(*generations);
     std::string text;
     google::protobuf::TextFormat::PrintToString(config, &text);
-    text = fmt::format("# Variant {} of the study {}: its base problem with the overrides applied.\n", v.name, source.file) + text;
+    text = fmt::format("# Variant {} of the study {}: its base problem with the overrides applied.\n", v.name,
+                       source.file) +
+           text;
     const fs::path problem = dir / "problem.pbtxt";
     if (resume && fs::exists(problem) && read_file(problem, "--resume") != text)
-      throw config::ConfigError(source.file, v.line, "--resume", "variant " + v.name + ": its problem differs from the run being resumed (--generations?)");
+      throw config::ConfigError(
+          source.file, v.line, "--resume",
+          "variant " + v.name + ": its problem differs from the run being resumed (--generations?)");
     if (!resume || !fs::exists(problem)) std::ofstream(problem) << text;
     if (resume && fs::exists(dir / "summary.txt")) continue;  // done
     fs::remove(dir / "error.txt");
@@ -287,11 +325,13 @@ PreparedStudy prepare_campaigns(const StudyOptions& o, const StudySource& source
 
 // Runs the campaigns still to do, `parallel` at a time over one pool of evaluator processes (one
 // partition each) or threads; returns the variants that failed, with why.
-std::map<std::size_t, std::string> run_campaigns(const StudyOptions& o, PreparedStudy& p, std::size_t parallel, const std::atomic<bool>& stop) {
+std::map<std::size_t, std::string> run_campaigns(const StudyOptions& o, PreparedStudy& p, std::size_t parallel,
+                                                 const std::atomic<bool>& stop) {
   std::unique_ptr<EvaluatorProcesses> pool;
   if (o.evaluators != 0 && !p.todo.empty()) {
     use_loopback_dds_unless_configured();
-    const int processes = o.evaluators < 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : o.evaluators;
+    const int processes =
+        o.evaluators < 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : o.evaluators;
     pool = std::make_unique<EvaluatorProcesses>(sibling_executable("srlv-evaluator"), processes, o.domain, p.ids);
   }
   StudyProgress progress(p.names, o.quiet);
@@ -326,7 +366,8 @@ std::map<std::size_t, std::string> run_campaigns(const StudyOptions& o, Prepared
     }
   };
   std::vector<std::thread> threads;
-  for (std::size_t t = 0; t < std::min(parallel, std::max<std::size_t>(1, p.todo.size())); ++t) threads.emplace_back(worker);
+  for (std::size_t t = 0; t < std::min(parallel, std::max<std::size_t>(1, p.todo.size())); ++t)
+    threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   progress.close();
   pool.reset();
@@ -338,7 +379,8 @@ std::map<std::size_t, std::string> run_campaigns(const StudyOptions& o, Prepared
 
 int run_study(const StudyOptions& o, const StudySource& source, const std::atomic<bool>& stop) {
   const std::string& study_text = source.text;
-  const auto plan = study::plan_study(study_text, source.file, [&](const std::string& base) { return read_file(source.base_dir / base, "base"); });
+  const auto plan = study::plan_study(
+      study_text, source.file, [&](const std::string& base) { return read_file(source.base_dir / base, "base"); });
   const bool resume = !o.resume_dir.empty();
   const fs::path out(resume ? o.resume_dir : o.out_dir);
   if (out.empty()) throw config::ConfigError(source.file, 0, "--out", "a study needs --out DIR (or --resume DIR)");

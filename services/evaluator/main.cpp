@@ -51,7 +51,8 @@ struct Options {
 struct Work {
   std::unique_ptr<srlv::config::Document> doc;
   std::unique_ptr<srlv::problem::LauncherProblem> launcher;
-  std::unique_ptr<srlv::uncertainty::MonteCarloPlan> samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
+  std::unique_ptr<srlv::uncertainty::MonteCarloPlan>
+      samples;  // a Monte Carlo's problem (srlv montecarlo --evaluators): samples, not designs
   bool null_evaluation = false;
   std::uint64_t hash = 0;
 
@@ -161,15 +162,15 @@ struct Served {
   std::string campaign;
   srlv::wire::StatusMessage status;
   std::map<srlv::wire::Sender, srlv::wire::ProblemMessage> problems;  // live problems, by participant
-  std::map<srlv::wire::Sender, std::shared_ptr<const Work>> works;     // the problems read, by participant
-  std::vector<srlv::wire::AssignmentMessage> waiting;  // assignments that overtook their problem
+  std::map<srlv::wire::Sender, std::shared_ptr<const Work>> works;    // the problems read, by participant
+  std::vector<srlv::wire::AssignmentMessage> waiting;                 // assignments that overtook their problem
   std::size_t waiting_bytes = 0;
-  long ignored = 0;      // assignments and problems not believed
+  long ignored = 0;  // assignments and problems not believed
 };
 
-constexpr std::size_t kMaxProblems = 16;                  // live problems kept per campaign (a flood is not)
-constexpr std::size_t kMaxWaitingBytes = 64u << 20;       // design vectors kept until their problem arrives
-constexpr std::size_t kMaxChunkCandidates = 4096;         // a larger chunk is malformed (the coordinator sends at most 512)
+constexpr std::size_t kMaxProblems = 16;             // live problems kept per campaign (a flood is not)
+constexpr std::size_t kMaxWaitingBytes = 64u << 20;  // design vectors kept until their problem arrives
+constexpr std::size_t kMaxChunkCandidates = 4096;    // a larger chunk is malformed (the coordinator sends at most 512)
 
 void take_problems(Served& c, const std::string& id) {
   using namespace srlv;
@@ -181,17 +182,25 @@ void take_problems(Served& c, const std::string& id) {
     if (p.campaign != c.campaign) return;
     if (const auto w = c.works.find(p.sender); w != c.works.end() && w->second->hash != p.config_hash) {
       if (++c.ignored <= 5)
-        spdlog::error("srlv-evaluator {}: campaign {}: its coordinator published another problem (hash {:x}, serving {:x}): refused, a "
-                      "campaign never changes its problem", id, c.campaign, p.config_hash, w->second->hash);
+        spdlog::error(
+            "srlv-evaluator {}: campaign {}: its coordinator published another problem (hash {:x}, serving {:x}): "
+            "refused, a "
+            "campaign never changes its problem",
+            id, c.campaign, p.config_hash, w->second->hash);
       return;
     }
     if (c.problems.size() >= kMaxProblems && !c.problems.count(p.sender)) {
-      if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: more than {} problems published: ignored", id, c.campaign, kMaxProblems);
+      if (++c.ignored <= 5)
+        spdlog::warn("srlv-evaluator {}: campaign {}: more than {} problems published: ignored", id, c.campaign,
+                     kMaxProblems);
       return;
     }
     if (!c.problems.count(p.sender) && !c.problems.empty() && ++c.ignored <= 5)
-      spdlog::warn("srlv-evaluator {}: campaign {}: a second participant publishes a problem for it (claiming coordinator {}): kept apart, "
-                   "served only with that participant's own assignments", id, c.campaign, p.coordinator);
+      spdlog::warn(
+          "srlv-evaluator {}: campaign {}: a second participant publishes a problem for it (claiming coordinator {}): "
+          "kept apart, "
+          "served only with that participant's own assignments",
+          id, c.campaign, p.coordinator);
     c.problems[p.sender] = std::move(p);
   });
 }
@@ -200,29 +209,35 @@ void take_problems(Served& c, const std::string& id) {
 void prune(Served& c, const std::string& id) {
   const auto problem_senders = c.bus->problem_senders();
   const auto assignment_senders = c.bus->assignment_senders();
-  const auto has = [](const std::vector<srlv::wire::Sender>& v, srlv::wire::Sender s) { return std::find(v.begin(), v.end(), s) != v.end(); };
+  const auto has = [](const std::vector<srlv::wire::Sender>& v, srlv::wire::Sender s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
   std::erase_if(c.problems, [&](const auto& entry) { return !has(problem_senders, entry.first); });
   std::erase_if(c.works, [&](const auto& entry) {
     const bool gone = !has(problem_senders, entry.first) && !has(assignment_senders, entry.first);
-    if (gone) spdlog::info("srlv-evaluator {}: campaign {}: a coordinator is gone; waiting for the next", id, c.campaign);
+    if (gone)
+      spdlog::info("srlv-evaluator {}: campaign {}: a coordinator is gone; waiting for the next", id, c.campaign);
     return gone;
   });
 }
 
 // The problem that assignment `a` is served with: its sender's, read once (null while it has not
 // arrived, or when `a` carries another hash than the sender's problem).
-std::shared_ptr<const Work> work_for(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a, bool null_evaluation) {
+std::shared_ptr<const Work> work_for(Served& c, const std::string& id, const srlv::wire::AssignmentMessage& a,
+                                     bool null_evaluation) {
   using namespace srlv;
-  if (const auto w = c.works.find(a.sender); w != c.works.end()) return w->second->hash == a.problem_hash ? w->second : nullptr;
+  if (const auto w = c.works.find(a.sender); w != c.works.end())
+    return w->second->hash == a.problem_hash ? w->second : nullptr;
   const auto p = c.problems.find(a.sender);
-  if (p == c.problems.end() || p->second.config_hash != a.problem_hash || c.works.size() >= kMaxProblems) return nullptr;
+  if (p == c.problems.end() || p->second.config_hash != a.problem_hash || c.works.size() >= kMaxProblems)
+    return nullptr;
   auto work = std::make_shared<Work>();
   work->hash = a.problem_hash;
   work->null_evaluation = null_evaluation;
   c.works[a.sender] = work;
   if (p->second.model_version != wire::model_version()) {
-    spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign, p->second.model_version,
-                  wire::model_version());
+    spdlog::error("srlv-evaluator {}: refusing campaign {}: its model version is {}, ours {}", id, c.campaign,
+                  p->second.model_version, wire::model_version());
     work->null_evaluation = false;
     return work;
   }
@@ -232,7 +247,8 @@ std::shared_ptr<const Work> work_for(Served& c, const std::string& id, const srl
     if (uncertainty::is_sample_problem(work->doc->config()))
       work->samples = std::make_unique<uncertainty::MonteCarloPlan>(*work->doc);
     else
-      work->launcher = std::make_unique<problem::LauncherProblem>(*work->doc, problem::launcher_settings_of(*work->doc));
+      work->launcher =
+          std::make_unique<problem::LauncherProblem>(*work->doc, problem::launcher_settings_of(*work->doc));
   } catch (const std::exception& e) {
     spdlog::error("srlv-evaluator {}: cannot read the problem of campaign {}: {}", id, c.campaign, e.what());
   }
@@ -254,8 +270,9 @@ void serve_assignments(Served& c, const std::string& id, Workers& workers, bool 
     const std::size_t bytes = bytes_of(a);
     if (a.candidates.size() > kMaxChunkCandidates || c.waiting_bytes + bytes > kMaxWaitingBytes) {
       if (++c.ignored <= 5)
-        spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment ({} candidates; {} MB waiting for their problem)", id, c.campaign,
-                     a.candidates.size(), c.waiting_bytes >> 20);
+        spdlog::warn(
+            "srlv-evaluator {}: campaign {}: dropped an assignment ({} candidates; {} MB waiting for their problem)",
+            id, c.campaign, a.candidates.size(), c.waiting_bytes >> 20);
       return;
     }
     c.waiting_bytes += bytes;
@@ -268,7 +285,9 @@ void serve_assignments(Served& c, const std::string& id, Workers& workers, bool 
     auto work = work_for(c, id, a, null_evaluation);
     if (!work) {
       if (const auto w = c.works.find(a.sender); w != c.works.end()) {  // another hash than its sender's problem
-        if (++c.ignored <= 5) spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment of another problem than its sender's", id, c.campaign);
+        if (++c.ignored <= 5)
+          spdlog::warn("srlv-evaluator {}: campaign {}: dropped an assignment of another problem than its sender's", id,
+                       c.campaign);
         continue;
       }
       later_bytes += bytes_of(a);
@@ -329,10 +348,12 @@ int main(int argc, char** argv) {
   app.add_option("--campaign", o.campaigns, "Campaign id (its partition); repeat to serve several")->required();
   srlv::wire::add_domain_option(app, o.domain);
   app.add_option("--threads", o.threads, "Evaluating threads (1 to 1024)")->check(CLI::Range(1u, 1024u));
-  app.add_flag("--null", o.null_evaluation, "Answer at once with a stand-in fitness (sum of squares), for throughput benchmarks");
+  app.add_flag("--null", o.null_evaluation,
+               "Answer at once with a stand-in fitness (sum of squares), for throughput benchmarks");
   std::string security;
   srlv::wire::add_security_option(app, security);
-  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-evaluator")) return *status;
+  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-evaluator"))
+    return *status;
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   return srlv::wire::run_main([&] { return serve(o); }, {.bad_input = "srlv-evaluator", .internal = "srlv-evaluator"});

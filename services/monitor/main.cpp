@@ -29,8 +29,10 @@ struct View {
 void gather(srlv::wire::Bus& bus, View& view) {
   bus.take_progress([&](srlv::wire::ProgressMessage&& p) { view.campaigns[p.campaign] = std::move(p); });
   bus.take_statuses([&](srlv::wire::StatusMessage&& s) {
-    if (s.alive) view.evaluators[s.evaluator] = std::move(s);
-    else view.evaluators.erase(s.evaluator);
+    if (s.alive)
+      view.evaluators[s.evaluator] = std::move(s);
+    else
+      view.evaluators.erase(s.evaluator);
   });
 }
 
@@ -50,25 +52,35 @@ nlohmann::json snapshot_json(const View& v) {
                          {"live_evaluators", p.live_evaluators},
                          {"island_best_fitness", p.island_best_fitness}});
   for (const auto& [id, s] : v.evaluators)
-    evaluators.push_back({{"evaluator", id}, {"host", s.host}, {"pid", s.pid}, {"campaign", s.campaign}, {"capacity", s.capacity},
-                          {"load", s.load}, {"busy", s.load > 0}, {"model_version", s.model_version}});
+    evaluators.push_back({{"evaluator", id},
+                          {"host", s.host},
+                          {"pid", s.pid},
+                          {"campaign", s.campaign},
+                          {"capacity", s.capacity},
+                          {"load", s.load},
+                          {"busy", s.load > 0},
+                          {"model_version", s.model_version}});
   return {{"campaigns", campaigns}, {"evaluators", evaluators}};
 }
 
 std::string snapshot_text(const View& v) {
-  std::string out = fmt::format("srlv-monitor: {} campaign(s), {} evaluator(s) alive\n\n", v.campaigns.size(), v.evaluators.size());
+  std::string out =
+      fmt::format("srlv-monitor: {} campaign(s), {} evaluator(s) alive\n\n", v.campaigns.size(), v.evaluators.size());
   for (const auto& [id, p] : v.campaigns) {
-    const double done = p.generations > 0 ? static_cast<double>(p.generation) / static_cast<double>(p.generations) : 0.0;
+    const double done =
+        p.generations > 0 ? static_cast<double>(p.generation) / static_cast<double>(p.generations) : 0.0;
     const int filled = static_cast<int>(done * 30);
-    out += fmt::format("{:<28} [{}{}] {:>5.1f}%  gen {}/{}  {:>8.0f} ev/s  best price {:>10.0f}  {}  feasible {:>3.0f}%  evaluators {}  {}\n",
-                       id, std::string(filled, '#'), std::string(30 - filled, '.'), 100 * done, p.generation, p.generations,
-                       p.evaluations_per_s, p.best_price_per_flight, p.best_reaches_orbit ? "orbit" : "     ", 100 * p.feasible_fraction,
-                       p.live_evaluators, p.state);
+    out += fmt::format(
+        "{:<28} [{}{}] {:>5.1f}%  gen {}/{}  {:>8.0f} ev/s  best price {:>10.0f}  {}  feasible {:>3.0f}%  evaluators "
+        "{}  {}\n",
+        id, std::string(filled, '#'), std::string(30 - filled, '.'), 100 * done, p.generation, p.generations,
+        p.evaluations_per_s, p.best_price_per_flight, p.best_reaches_orbit ? "orbit" : "     ",
+        100 * p.feasible_fraction, p.live_evaluators, p.state);
   }
   if (!v.evaluators.empty()) out += "\n";
   for (const auto& [id, s] : v.evaluators)
-    out += fmt::format("  {:<28} {:<28} threads {:>3}  {}\n", id, s.campaign.empty() ? "(idle)" : s.campaign, s.capacity,
-                       s.load > 0 ? fmt::format("busy ({})", s.load) : "idle");
+    out += fmt::format("  {:<28} {:<28} threads {:>3}  {}\n", id, s.campaign.empty() ? "(idle)" : s.campaign,
+                       s.capacity, s.load > 0 ? fmt::format("busy ({})", s.load) : "idle");
   return out;
 }
 
@@ -116,7 +128,8 @@ int main(int argc, char** argv) {
   app.add_option("--interval", o.interval_s, "Seconds between refreshes (0.1 to 3600)")->check(CLI::Range(0.1, 3600.0));
   std::string security;
   srlv::wire::add_security_option(app, security);
-  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-monitor")) return *status;
+  if (const auto status = srlv::wire::parse_service_arguments(app, argc, argv, security, "srlv-monitor"))
+    return *status;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   return srlv::wire::run_main([&] { return watch(o); }, {.bad_input = "srlv-monitor", .internal = "srlv-monitor"});

@@ -26,8 +26,7 @@ std::string security_file(const std::string& dir, const std::string& leaf) {
   std::error_code error;
   const auto path = std::filesystem::absolute(std::filesystem::path(dir) / leaf, error);
   if (error || !std::filesystem::is_regular_file(path))
-    throw InputError("--security " + dir + ": no " + leaf +
-                                " (deploy/security/make-security.sh makes it)");
+    throw InputError("--security " + dir + ": no " + leaf + " (deploy/security/make-security.sh makes it)");
   return "file:" + path.string();
 }
 

@@ -25,13 +25,17 @@ inline constexpr int kMaxDomain = 232;
 inline constexpr int kMaxSecuredDomain = 230;
 
 inline CLI::Option* add_domain_option(CLI::App& app, int& domain, const std::string& what = "DDS domain id") {
-  return app.add_option("--domain", domain, what + " (0 to " + std::to_string(kMaxDomain) + "; with --security 0 to " + std::to_string(kMaxSecuredDomain) + ")")
+  return app
+      .add_option("--domain", domain,
+                  what + " (0 to " + std::to_string(kMaxDomain) + "; with --security 0 to " +
+                      std::to_string(kMaxSecuredDomain) + ")")
       ->check(CLI::Range(0, kMaxDomain));
 }
 
 inline CLI::Option* add_security_option(CLI::App& app, std::string& security_dir) {
   return app.add_option("--security", security_dir,
-                        "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, encrypted and signed; evaluator processes "
+                        "DDS Security folder (deploy/security/make-security.sh): authenticated, access-controlled, "
+                        "encrypted and signed; evaluator processes "
                         "started here get it too");
 }
 
@@ -49,7 +53,8 @@ inline void use_security_on_domain(const std::string& security_dir, int domain) 
 
 // Parses; on success applies the security folder (on the --domain given, if the app has one) and
 // returns nothing, otherwise the exit status.
-inline std::optional<int> parse_service_arguments(CLI::App& app, int argc, char** argv, const std::string& security_dir, const std::string& name) {
+inline std::optional<int> parse_service_arguments(CLI::App& app, int argc, char** argv, const std::string& security_dir,
+                                                  const std::string& name) {
   try {
     app.parse(argc, argv);
     const CLI::Option* domain = app.get_option_no_throw("--domain");

@@ -30,11 +30,14 @@ void BM_NullEvaluatorThroughput(benchmark::State& state) {
   const int domain = 40 + static_cast<int>((getpid() + evaluators) % 150);
   const std::string campaign = "throughput-" + std::to_string(getpid()) + "-" + std::to_string(evaluators);
   wire::Bus bus(domain, campaign, wire::Role::coordinator);
-  bus.publish(wire::ProblemMessage{campaign, "# a null problem: the evaluators do not read it", wire::model_version(), 0x5eed, {}});
-  coordinator::EvaluatorProcesses processes(SRLV_EVALUATOR, evaluators, domain, std::vector<std::string>{campaign}, {"--null"});
-  coordinator::DdsCampaignEvaluator dds(bus, campaign, {.result_deadline = std::chrono::milliseconds(30000),
-                                                        .evaluator_wait = std::chrono::milliseconds(30000),
-                                                        .problem_hash = 0x5eed});
+  bus.publish(wire::ProblemMessage{
+      campaign, "# a null problem: the evaluators do not read it", wire::model_version(), 0x5eed, {}});
+  coordinator::EvaluatorProcesses processes(SRLV_EVALUATOR, evaluators, domain, std::vector<std::string>{campaign},
+                                            {"--null"});
+  coordinator::DdsCampaignEvaluator dds(bus, campaign,
+                                        {.result_deadline = std::chrono::milliseconds(30000),
+                                         .evaluator_wait = std::chrono::milliseconds(30000),
+                                         .problem_hash = 0x5eed});
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> uniform(-1, 1);
   std::vector<optim::Vector> batch(batch_size, optim::Vector(kParameters));
@@ -47,7 +50,8 @@ void BM_NullEvaluatorThroughput(benchmark::State& state) {
   dds.evaluate(batch);
   for (auto _ : state) benchmark::DoNotOptimize(dds.evaluate(batch));
   state.counters["evaluators"] = static_cast<double>(dds.live_evaluators());
-  state.counters["candidates_per_s"] = benchmark::Counter(static_cast<double>(batch_size * state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["candidates_per_s"] =
+      benchmark::Counter(static_cast<double>(batch_size * state.iterations()), benchmark::Counter::kIsRate);
   state.counters["resent"] = static_cast<double>(dds.reassigned());
 }
 BENCHMARK(BM_NullEvaluatorThroughput)

@@ -50,7 +50,9 @@ const srlv::problem::LauncherProblem& launcher() {
 }
 
 struct PagmoLauncher {
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return launcher().evaluate(x).fitness.objectives; }
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return launcher().evaluate(x).fitness.objectives;
+  }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {launcher().space().bounds().lower, launcher().space().bounds().upper};
   }
@@ -58,7 +60,11 @@ struct PagmoLauncher {
 
 template <class Algorithm>
 double ours(Algorithm& a, const std::function<double(const Vector&)>& f) {
-  srlv::optim::ThreadEvaluator e([&](const Vector& x) { return Fitness{{f(x)}, 0}; }, std::thread::hardware_concurrency());
+  srlv::optim::ThreadEvaluator e(
+      [&](const Vector& x) {
+        return Fitness{{f(x)}, 0};
+      },
+      std::thread::hardware_concurrency());
   srlv::optim::run(a, e);
   return a.best().front().f.objectives.front();
 }
@@ -68,7 +74,11 @@ void BM_Rosenbrock_OurDE(benchmark::State& state) {
   double best = 0;
   for (auto _ : state) {
     srlv::optim::DifferentialEvolution de({Vector(kVariables, -5), Vector(kVariables, 10)},
-                                          {.population = 40, .variant = srlv::optim::DeVariant::rand_1_bin, .F = 0.8, .CR = 0.9, .seed = 1,
+                                          {.population = 40,
+                                           .variant = srlv::optim::DeVariant::rand_1_bin,
+                                           .F = 0.8,
+                                           .CR = 0.9,
+                                           .seed = 1,
                                            .stop = {.generations = 500}});
     best = ours(de, rosenbrock);
   }
@@ -91,8 +101,13 @@ BENCHMARK(BM_Rosenbrock_PagmoDE)->Unit(benchmark::kMillisecond)->Iterations(3);
 void BM_Rosenbrock_OurIHS(benchmark::State& state) {
   double best = 0;
   for (auto _ : state) {
-    srlv::optim::HarmonySearch h({Vector(kVariables, -5), Vector(kVariables, 10)},
-                                 {.memory_size = 20, .hmcr = 0.85, .bw_min = 1e-5, .bw_max = 1.0, .batch = 8, .improvisations = 20000, .seed = 1});
+    srlv::optim::HarmonySearch h({Vector(kVariables, -5), Vector(kVariables, 10)}, {.memory_size = 20,
+                                                                                    .hmcr = 0.85,
+                                                                                    .bw_min = 1e-5,
+                                                                                    .bw_max = 1.0,
+                                                                                    .batch = 8,
+                                                                                    .improvisations = 20000,
+                                                                                    .seed = 1});
     best = ours(h, rosenbrock);
   }
   state.counters["best"] = best;
@@ -114,9 +129,12 @@ BENCHMARK(BM_Rosenbrock_PagmoIHS)->Unit(benchmark::kMillisecond)->Iterations(3);
 void BM_Launcher_OurDE(benchmark::State& state) {
   double best = 0;
   for (auto _ : state) {
-    srlv::optim::DifferentialEvolution de(launcher().space().bounds(),
-                                          {.population = 40, .variant = srlv::optim::DeVariant::rand_1_bin, .F = 0.8, .CR = 0.9, .seed = 1,
-                                           .stop = {.generations = 100}});
+    srlv::optim::DifferentialEvolution de(launcher().space().bounds(), {.population = 40,
+                                                                        .variant = srlv::optim::DeVariant::rand_1_bin,
+                                                                        .F = 0.8,
+                                                                        .CR = 0.9,
+                                                                        .seed = 1,
+                                                                        .stop = {.generations = 100}});
     best = ours(de, [](const Vector& x) { return launcher().evaluate(x).fitness.objectives.front(); });
   }
   state.counters["best"] = best;

@@ -48,13 +48,23 @@ void evaluate(benchmark::State& state, const std::vector<double>& x) {
   state.SetLabel(e.reason.substr(0, 40));
 }
 
-void BM_CandidateRefusedByADesignRule(benchmark::State& state) { evaluate(state, candidate(0.0, {{"stage[1].exit_diameter_m", 1.0}})); }
+void BM_CandidateRefusedByADesignRule(benchmark::State& state) {
+  evaluate(state, candidate(0.0, {{"stage[1].exit_diameter_m", 1.0}}));
+}
 BENCHMARK(BM_CandidateRefusedByADesignRule)->Unit(benchmark::kMicrosecond);
 
-void BM_CandidateBuiltTooHeavy(benchmark::State& state) { evaluate(state, candidate(0.5, {{"stage[1].exit_diameter_m", 0.0}, {"stage[2].exit_diameter_m", 1.0}, {"stage[1].stage_diameter_m", 1.0}, {"stage[2].stage_diameter_m", 1.0}, {"stage[2].burn_time_s", 1.0}})); }
+void BM_CandidateBuiltTooHeavy(benchmark::State& state) {
+  evaluate(state, candidate(0.5, {{"stage[1].exit_diameter_m", 0.0},
+                                  {"stage[2].exit_diameter_m", 1.0},
+                                  {"stage[1].stage_diameter_m", 1.0},
+                                  {"stage[2].stage_diameter_m", 1.0},
+                                  {"stage[2].burn_time_s", 1.0}}));
+}
 BENCHMARK(BM_CandidateBuiltTooHeavy)->Unit(benchmark::kMicrosecond);
 
-void BM_CandidateFlown(benchmark::State& state) { evaluate(state, candidate(0.5, {{"stage[1].exit_diameter_m", 0.0}, {"stage[2].exit_diameter_m", 0.0}})); }
+void BM_CandidateFlown(benchmark::State& state) {
+  evaluate(state, candidate(0.5, {{"stage[1].exit_diameter_m", 0.0}, {"stage[2].exit_diameter_m", 0.0}}));
+}
 BENCHMARK(BM_CandidateFlown)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

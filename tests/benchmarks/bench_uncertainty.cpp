@@ -42,7 +42,8 @@ void BM_MonteCarlo10000CostOnlySamples(benchmark::State& state) {
     const auto report = plan.summarize(results, 1);
     benchmark::DoNotOptimize(report.price.mean);
   }
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(kSamples) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] = benchmark::Counter(
+      static_cast<double>(kSamples) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MonteCarlo10000CostOnlySamples)->Unit(benchmark::kMillisecond)->UseRealTime();
 

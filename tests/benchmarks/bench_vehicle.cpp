@@ -8,12 +8,25 @@ namespace {
 
 srlv::VehicleDesign reference_design() {
   // The reference 500 kg design of examples/reference_500kg_rp1_design.pbtxt.
-  srlv::StageDesign s1{.kind = srlv::StageKind::liquid, .propellant = "LOX_RP1", .engines = 9,
-                       .chamber_pressure_Pa = 100e5, .exit_pressure_Pa = 0.5e5, .diameter_m = 1.8,
-                       .exit_diameter_m = 0.4, .burn_time_s = 160, .coast_time_s = 10, .mixture_ratio = 2.4};
-  srlv::StageDesign s2{.kind = srlv::StageKind::liquid, .propellant = "LOX_RP1", .engines = 1,
-                       .chamber_pressure_Pa = 100e5, .exit_pressure_Pa = 0.05e5, .diameter_m = 1.8,
-                       .exit_diameter_m = 0.9, .burn_time_s = 400, .mixture_ratio = 2.4};
+  srlv::StageDesign s1{.kind = srlv::StageKind::liquid,
+                       .propellant = "LOX_RP1",
+                       .engines = 9,
+                       .chamber_pressure_Pa = 100e5,
+                       .exit_pressure_Pa = 0.5e5,
+                       .diameter_m = 1.8,
+                       .exit_diameter_m = 0.4,
+                       .burn_time_s = 160,
+                       .coast_time_s = 10,
+                       .mixture_ratio = 2.4};
+  srlv::StageDesign s2{.kind = srlv::StageKind::liquid,
+                       .propellant = "LOX_RP1",
+                       .engines = 1,
+                       .chamber_pressure_Pa = 100e5,
+                       .exit_pressure_Pa = 0.05e5,
+                       .diameter_m = 1.8,
+                       .exit_diameter_m = 0.9,
+                       .burn_time_s = 400,
+                       .mixture_ratio = 2.4};
   srlv::VehicleDesign v{.stages = {s1, s2}, .payload_mass_kg = 500, .reuse = {}};
   v.reuse.mode = srlv::ReuseMode::rtls;
   v.reuse.reserved_propellant_fraction = 0.17;

@@ -32,7 +32,8 @@ void read_build_and_price(std::string_view text) {
   static const auto cers = CerTable::builtin();
   const auto cost = price_vehicle(vehicle.value(), parameters, cers, propellants);
   if (!std::isfinite(vehicle.value().gtow_kg) || !std::isfinite(cost.price_per_flight)) {
-    std::fprintf(stderr, "accepted config with non-finite output: GTOW %g kg, price %g\n", vehicle.value().gtow_kg, cost.price_per_flight);
+    std::fprintf(stderr, "accepted config with non-finite output: GTOW %g kg, price %g\n", vehicle.value().gtow_kg,
+                 cost.price_per_flight);
     std::abort();
   }
   config::check_flight_inputs(*doc);  // the flight's inputs: read, or refused

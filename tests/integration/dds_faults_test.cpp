@@ -42,7 +42,8 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
       peer.take_assignments([&](wire::AssignmentMessage&& a) {
         if (a.evaluator != id) return;
         wire::ResultMessage r{campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
-        for (const auto& c : a.candidates) r.outcomes.push_back({c.index, {c.x[0] * c.x[0]}, 0, 4});  // the "true" fitness
+        for (const auto& c : a.candidates)
+          r.outcomes.push_back({c.index, {c.x[0] * c.x[0]}, 0, 4});  // the "true" fitness
         auto other_problem = r;
         other_problem.problem_hash ^= 1;
         peer.publish(other_problem);  // of another problem: rejected
@@ -62,13 +63,14 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
         for (auto& o : nan.outcomes) o.objectives = {std::nan("")};
         peer.publish(nan);  // malformed: dropped and sent again
         peer.publish(r);
-        peer.publish(r);    // a duplicate
+        peer.publish(r);  // a duplicate
       });
       peer.publish(status);
     }
   });
-  DdsCampaignEvaluator dds(coordinator_bus, campaign, {.result_deadline = std::chrono::milliseconds(5000),
-                                                       .evaluator_wait = std::chrono::milliseconds(20000)});
+  DdsCampaignEvaluator dds(
+      coordinator_bus, campaign,
+      {.result_deadline = std::chrono::milliseconds(5000), .evaluator_wait = std::chrono::milliseconds(20000)});
   const std::vector<optim::Vector> batch{{1.0}, {2.0}, {3.0}};
   const auto f = dds.evaluate(batch);
   stop = true;
@@ -77,7 +79,7 @@ TEST(DdsFaults, StrayDuplicateAndMalformedResultsAreDropped) {
   EXPECT_EQ(f[0].objectives.front(), 1.0);
   EXPECT_EQ(f[1].objectives.front(), 4.0);
   EXPECT_EQ(f[2].objectives.front(), 9.0);
-  EXPECT_GE(dds.dropped_results(), 3 * 4);  // at least the strays, the non-finite ones and the duplicates
+  EXPECT_GE(dds.dropped_results(), 3 * 4);   // at least the strays, the non-finite ones and the duplicates
   EXPECT_GE(dds.rejected_results(), 3 * 3);  // another problem hash, another owner, candidates not sent
 }
 

@@ -45,7 +45,8 @@ std::string arg(int argc, char** argv, const std::string& name, const std::strin
 int main(int argc, char** argv) {
   using namespace srlv;
   if (argc < 2) {
-    std::cerr << "usage: hostile_peer forge|problem|ghost --domain D --campaign C --seconds S [--capacity N] [--config FILE]\n";
+    std::cerr << "usage: hostile_peer forge|problem|ghost --domain D --campaign C --seconds S [--capacity N] [--config "
+                 "FILE]\n";
     return 2;
   }
   const std::string mode = argv[1];
@@ -59,8 +60,10 @@ int main(int argc, char** argv) {
   if (mode == "forge" || mode == "ghost" || mode == "errors") {
     const std::string id = "ghost:" + std::to_string(getpid());
     wire::Bus bus(domain, campaign, wire::Role::evaluator, mode == "forge" ? "*" : id);
-    wire::StatusMessage status{id, "ghost", getpid(), static_cast<std::uint32_t>(std::stoul(arg(argc, argv, "--capacity", "4"))), 0,
-                               wire::model_version(), campaign, true};
+    wire::StatusMessage status{id,       "ghost",
+                               getpid(), static_cast<std::uint32_t>(std::stoul(arg(argc, argv, "--capacity", "4"))),
+                               0,        wire::model_version(),
+                               campaign, true};
     auto heartbeat = std::chrono::steady_clock::now();
     if (mode != "forge") bus.publish(status);
     while (running()) {
@@ -73,7 +76,8 @@ int main(int argc, char** argv) {
         }
         if (mode == "errors") {
           wire::ResultMessage r{a.campaign, id, a.batch, a.chunk, {}, a.problem_hash, a.owner};
-          for (const auto& c : a.candidates) r.outcomes.push_back({c.index, {}, 0, 0, 0, 0, wire::Landing::not_flown, 0, "refused by a hostile peer"});
+          for (const auto& c : a.candidates)
+            r.outcomes.push_back({c.index, {}, 0, 0, 0, 0, wire::Landing::not_flown, 0, "refused by a hostile peer"});
           bus.publish(r);
           count += static_cast<long>(a.candidates.size());
           return;
@@ -88,7 +92,10 @@ int main(int argc, char** argv) {
         heartbeat = std::chrono::steady_clock::now();
       }
     }
-    std::cout << (mode == "ghost" ? "ghost assignments " : mode == "errors" ? "errors " : "forged ") << count << std::endl;
+    std::cout << (mode == "ghost"    ? "ghost assignments "
+                  : mode == "errors" ? "errors "
+                                     : "forged ")
+              << count << std::endl;
     return 0;
   }
   if (mode == "problem") {

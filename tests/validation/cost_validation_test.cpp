@@ -17,8 +17,8 @@ namespace {
 using test::within_relative;
 
 // The order of falcon9_cost_tables.
-constexpr std::size_t kThesisBreakdown = 0, kThesisPrices = 1, kCorrectedBreakdown = 2, kCorrectedPrices = 3, kThesisCalibration = 4,
-                      kCorrectedCalibration = 5;
+constexpr std::size_t kThesisBreakdown = 0, kThesisPrices = 1, kCorrectedBreakdown = 2, kCorrectedPrices = 3,
+                      kThesisCalibration = 4, kCorrectedCalibration = 5;
 constexpr std::size_t kTfu = 0, kDevelopment = 1, kManufacturing = 2;
 
 class CostValidation : public ::testing::Test {
@@ -40,7 +40,8 @@ class CostValidation : public ::testing::Test {
 TEST_F(CostValidation, ThesisTable5_11WithinFivePercent) {
   // Issue 9: THESIS within 5 % of Tables 5.10-5.11 (ours: TFU -3.7 % / -4.5 %, development -0.7 %,
   // manufacturing +3.5 %, the reusable stage 1's doubly divided manufacturing -1.9 %).
-  for (const char* c : {"expendable, vehicle", "reusable, vehicle"}) EXPECT_TRUE(within(kThesisBreakdown, kTfu, c, 0.05)) << c;
+  for (const char* c : {"expendable, vehicle", "reusable, vehicle"})
+    EXPECT_TRUE(within(kThesisBreakdown, kTfu, c, 0.05)) << c;
   // Known deviation (README), no reference for its bound: the observed -6.6 % held to 10 % so that a
   // change shows; stage 2 carries 3 300 k EUR of the vehicle's TFU too much.
   EXPECT_TRUE(within(kThesisBreakdown, kTfu, "expendable, stage 1", 0.10));
@@ -65,7 +66,8 @@ TEST_F(CostValidation, ThesisReusableDevelopmentWithinTheF1Range) {
     const auto v = build_vehicle(falcon9_ft(13680, ReuseMode::rtls, 0.17), catalog, falcon9_cost_constants(constants));
     return price_vehicle(v.value(), p, CerTable::builtin(), catalog).development.value;
   };
-  EXPECT_TRUE(within_relative(development_at(1.2), row(kThesisBreakdown, kDevelopment, "reusable, vehicle").ours, 1e-12));  // the table's case
+  EXPECT_TRUE(within_relative(development_at(1.2), row(kThesisBreakdown, kDevelopment, "reusable, vehicle").ours,
+                              1e-12));  // the table's case
   EXPECT_LE(development_at(1.1), thesis);
   EXPECT_GE(development_at(1.3), thesis);
 }
@@ -82,7 +84,8 @@ TEST_F(CostValidation, ThesisStage2ManufacturingIsAKnownDeviation) {
   const double one_unit_ratio = 0.9695 * 0.8 * 0.55 * learning;
   const auto& tfu = row(kThesisBreakdown, kTfu, "expendable, stage 2");
   const auto& manufacturing = row(kThesisBreakdown, kManufacturing, "expendable, stage 2");
-  EXPECT_TRUE(within_relative(manufacturing.ours / tfu.ours, one_unit_ratio, 1e-8));  // learning.cpp: the tail of a long run within 1e-9
+  EXPECT_TRUE(within_relative(manufacturing.ours / tfu.ours, one_unit_ratio,
+                              1e-8));  // learning.cpp: the tail of a long run within 1e-9
   EXPECT_LT(manufacturing.thesis / tfu.thesis, 0.9 * one_unit_ratio);  // the deviation: 20 % below it
 }
 
@@ -100,17 +103,20 @@ TEST_F(CostValidation, Section5_2Figures) {
 TEST_F(CostValidation, ConventionsAgreeOnExpendableTotals) {
   // The conventions move the vehicle-level items between the stages, not the vehicle's totals.
   for (std::size_t f : {kTfu, kDevelopment, kManufacturing})
-    EXPECT_TRUE(within_relative(row(kCorrectedBreakdown, f, "expendable, vehicle").ours, row(kThesisBreakdown, f, "expendable, vehicle").ours, 1e-12));
+    EXPECT_TRUE(within_relative(row(kCorrectedBreakdown, f, "expendable, vehicle").ours,
+                                row(kThesisBreakdown, f, "expendable, vehicle").ours, 1e-12));
   // CORRECTED's reusable stage 1 is divided once: four times THESIS's less the vehicle-level items it
   // no longer carries, so at least twice.
-  EXPECT_GT(row(kCorrectedBreakdown, kManufacturing, "reusable, stage 1").ours, 2 * row(kThesisBreakdown, kManufacturing, "reusable, stage 1").ours);
+  EXPECT_GT(row(kCorrectedBreakdown, kManufacturing, "reusable, stage 1").ours,
+            2 * row(kThesisBreakdown, kManufacturing, "reusable, stage 1").ours);
 }
 
 TEST_F(CostValidation, ThesisSection7_1CalibrationWithinTwoPercent) {
   // Issue 9: operations (all four designs), amortised development and average manufacturing (the
   // one-engine designs, whose TFU needs no split) within 2 %.
   for (std::size_t f = 0; f < 3; ++f)
-    for (const auto& r : tables.at(kThesisCalibration).figures.at(f).rows) EXPECT_TRUE(within_relative(r.ours, r.thesis, 0.02)) << r.case_name;
+    for (const auto& r : tables.at(kThesisCalibration).figures.at(f).rows)
+      EXPECT_TRUE(within_relative(r.ours, r.thesis, 0.02)) << r.case_name;
   // CORRECTED's operations: the conversion to k$ and Q_N per stage, 20-30 % above.
   for (const auto& r : tables.at(kCorrectedCalibration).figures.at(0).rows) {
     EXPECT_GT(r.ours / r.thesis, 1.2) << r.case_name;

@@ -25,7 +25,8 @@ void expect_all_within(const Figure& figure, double tolerance) {
     EXPECT_TRUE(within_relative(row.ours, row.thesis, tolerance)) << figure.quantity << ", " << row.case_name;
 }
 
-void expect_statistics_near(const ValidationTable& table, const Figure& figure, double mu_pts, double e_pts, double sigma_pts) {
+void expect_statistics_near(const ValidationTable& table, const Figure& figure, double mu_pts, double e_pts,
+                            double sigma_pts) {
   const auto ours = our_statistics(figure);
   const auto thesis = thesis_statistics(table.statistics_table, figure.statistics_key);
   ASSERT_TRUE(ours && thesis) << figure.quantity;
@@ -49,9 +50,9 @@ TEST_F(VehicleValidation, SolidMotorPropulsionTable3_3) {
   // statistics of Table 3.5 shift by about 2 points; the specific impulse's agree to 0.1.
   const auto t = solid_motor_propulsion(catalog, constants);
   for (const auto& f : t.figures) expect_all_within(f, 0.03);
-  expect_statistics_near(t, t.figures[1], 0.1, 0.1, 0.1);          // specific impulse
-  expect_statistics_near(t, t.figures[0], 2.5, 0.5, 0.5);          // thrust
-  expect_statistics_near(t, t.figures[2], 2.5, 0.5, 0.5);          // propellant mass
+  expect_statistics_near(t, t.figures[1], 0.1, 0.1, 0.1);  // specific impulse
+  expect_statistics_near(t, t.figures[0], 2.5, 0.5, 0.5);  // thrust
+  expect_statistics_near(t, t.figures[2], 2.5, 0.5, 0.5);  // propellant mass
 }
 
 TEST_F(VehicleValidation, EngineLengthAndMassTable3_8) {
@@ -80,7 +81,8 @@ TEST_F(VehicleValidation, LiquidStagesTable3_10) {
   for (const auto& row : t.figures[1].rows) within_ten_percent += std::abs(row.ours / row.thesis - 1) <= 0.10;
   EXPECT_GE(within_ten_percent, 8);
   const auto mass = our_statistics(t.figures[1]);
-  EXPECT_NEAR(mass->mean_relative_error_pct, thesis_statistics("3.11", "stage_inert_mass")->mean_relative_error_pct, 1.0);
+  EXPECT_NEAR(mass->mean_relative_error_pct, thesis_statistics("3.11", "stage_inert_mass")->mean_relative_error_pct,
+              1.0);
   expect_statistics_near(t, t.figures[0], 3.0, 1.5, 1.0);
 }
 

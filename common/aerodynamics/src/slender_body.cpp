@@ -25,8 +25,10 @@ double nose_first_axial(const SlenderBody& b, const FlowConditions& f) {
   const double cf = skin_friction_coefficient(f.reynolds_per_m * b.length_m, f.mach, b.roughness_m / b.length_m);
   const double wetted = kPi * b.diameter_m * b.length_m;
   const double friction = cf * (1 + 1 / (2 * fineness)) * wetted / s_ref;  // Niskanen Eq. 3.85
-  const double wave = b.nose_length_m > 0 ? cone_wave_drag(f.mach, std::atan(b.diameter_m / (2 * b.nose_length_m))) : flat_face_drag(f.mach);
-  const double base_area = f.thrusting ? std::max(0.0, s_ref - b.nozzle_exit_area_m2) : s_ref;  // Fleeman: nozzles fill the base
+  const double wave = b.nose_length_m > 0 ? cone_wave_drag(f.mach, std::atan(b.diameter_m / (2 * b.nose_length_m)))
+                                          : flat_face_drag(f.mach);
+  const double base_area =
+      f.thrusting ? std::max(0.0, s_ref - b.nozzle_exit_area_m2) : s_ref;  // Fleeman: nozzles fill the base
   return friction + wave + base_drag(f.mach) * base_area / s_ref;
 }
 
@@ -63,7 +65,8 @@ double base_drag(double mach) {
 
 double flat_face_drag(double mach) {
   const double m2 = mach * mach;
-  const double stagnation = mach < 1.0 ? 1 + m2 / 4 + m2 * m2 / 40 : 1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2);
+  const double stagnation =
+      mach < 1.0 ? 1 + m2 / 4 + m2 * m2 / 40 : 1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2);
   return 0.85 * stagnation;
 }
 
@@ -90,7 +93,8 @@ ForceCoefficients aerodynamic_coefficients(const SlenderBody& b, const FlowCondi
   c.normal = jorgensen_eta(fineness) * crossflow_drag(f.mach * sa) * planform_ratio * sa * sa;
   if (base_first) {
     const double no_jet = flat_face_drag(f.mach) * ca * ca + base_drag(f.mach) + b.grid_fin_axial_coefficient;
-    const double kept = f.thrusting ? std::max(b.retro_drag_floor, 1.0 - (1.0 - b.retro_drag_floor) * f.thrust_coefficient) : 1.0;
+    const double kept =
+        f.thrusting ? std::max(b.retro_drag_floor, 1.0 - (1.0 - b.retro_drag_floor) * f.thrust_coefficient) : 1.0;
     c.axial = no_jet * kept;
   } else {
     c.axial = nose_first_axial(b, f) * ca * ca;

@@ -72,8 +72,10 @@ void check_campaign_blocks(const Document& doc) {
   const auto& c = doc.config();
   if (c.has_optimizer()) {
     const auto& o = c.optimizer();
-    const double members = static_cast<double>(o.has_islands() ? o.islands() : 4) * (o.has_population() ? o.population() : 20);
-    if (members > 1e6) doc.fail({{"optimizer"}, {"population"}}, fmt::format("islands x population is {:g}: at most 1000000", members));
+    const double members =
+        static_cast<double>(o.has_islands() ? o.islands() : 4) * (o.has_population() ? o.population() : 20);
+    if (members > 1e6)
+      doc.fail({{"optimizer"}, {"population"}}, fmt::format("islands x population is {:g}: at most 1000000", members));
   }
   if (c.has_reuse_optimizer()) {
     const auto& r = c.reuse_optimizer();
@@ -145,8 +147,8 @@ std::unique_ptr<Document> Document::parse(std::string_view text, std::string fil
   parser.WriteLocationsTo(&doc->locations_);
   const bool ok = parser.ParseFromString(std::string(text), &doc->config_);
   if (!ok || errors.has_error)
-    throw ConfigError(doc->file_name_, error_line(text, errors.line_0, errors.column_0, errors.text) + 1, quoted_field(errors.text),
-                      errors.text.empty() ? "cannot parse the config" : errors.text);
+    throw ConfigError(doc->file_name_, error_line(text, errors.line_0, errors.column_0, errors.text) + 1,
+                      quoted_field(errors.text), errors.text.empty() ? "cannot parse the config" : errors.text);
   check_ranges(*doc);
   check_campaign_blocks(*doc);
   return doc;

@@ -121,7 +121,8 @@ constexpr FieldRange kRanges[] = {
     {"Flight.relative_tolerance", 1e-14, 1e-2, false, kOpen, "an integrator tolerance"},
     {"Flight.grid_fin_axial_coefficient", 0, 10, false, false, "a force coefficient (Falcon 9's fins: about 1)"},
     {"Flight.retro_propulsion_drag_floor", 0, 1, false, false, "a fraction of the drag"},
-    {"Flight.separation_pressure_ratio", 0, 1, kOpen, kOpen, "a ratio of pressures (Summerfield: 0.4; Sutton and Biblarz: 0.25 to 0.4)"},
+    {"Flight.separation_pressure_ratio", 0, 1, kOpen, kOpen,
+     "a ratio of pressures (Summerfield: 0.4; Sutton and Biblarz: 0.25 to 0.4)"},
 
     {"Optimizer.islands", 1, 256, false, false, "a campaign budget"},
     {"Optimizer.population", 5, 10000, false, false, "DE needs 5 members; a campaign budget"},
@@ -188,10 +189,8 @@ bool is_numeric(const FieldDescriptor& f) {
     case FieldDescriptor::CPPTYPE_INT32:
     case FieldDescriptor::CPPTYPE_INT64:
     case FieldDescriptor::CPPTYPE_UINT32:
-    case FieldDescriptor::CPPTYPE_UINT64:
-      return true;
-    default:
-      return false;
+    case FieldDescriptor::CPPTYPE_UINT64: return true;
+    default: return false;
   }
 }
 
@@ -230,8 +229,7 @@ Number number_of(const Message& m, const FieldDescriptor& f, int index) {
       const auto v = rep ? r.GetRepeatedUInt64(m, &f, index) : r.GetUInt64(m, &f);
       return {static_cast<double>(v), fmt::format("{}", v)};
     }
-    default:
-      return {0, ""};
+    default: return {0, ""};
   }
 }
 
@@ -272,7 +270,8 @@ std::optional<RangeViolation> first_violation(const Message& m, FieldPath& path,
         // space name it; a bound says which one.
         const std::string what = holder_range && f->name() != "value" ? f->name() + " " + n.text : n.text;
         std::string why;
-        if (range && !in_range(*range, n.value)) why = fmt::format("{} is out of range: must be in {} ({})", what, range_text(*range), range->why);
+        if (range && !in_range(*range, n.value))
+          why = fmt::format("{} is out of range: must be in {} ({})", what, range_text(*range), range->why);
         if (!range && !std::isfinite(n.value)) why = fmt::format("{} is not a finite number", what);
         if (!why.empty()) {
           FieldPath at = path;
@@ -293,8 +292,8 @@ const FieldRange* find_range(const FieldDescriptor& field) {
   const std::string& message = field.containing_type()->name();
   const std::string& name = field.name();
   const auto* found = std::find_if(std::begin(kRanges), std::end(kRanges), [&](const FieldRange& r) {
-    return r.field.size() == message.size() + 1 + name.size() && r.field.starts_with(message) && r.field[message.size()] == '.' &&
-           r.field.ends_with(name);
+    return r.field.size() == message.size() + 1 + name.size() && r.field.starts_with(message) &&
+           r.field[message.size()] == '.' && r.field.ends_with(name);
   });
   return found == std::end(kRanges) ? nullptr : found;
 }

@@ -12,7 +12,8 @@ namespace srlv::config {
 namespace {
 
 double fixed_param(const Document& doc, const Parameter& p, const FieldPath& path) {
-  if (p.has_min() || p.has_max()) doc.fail(path, "is free (min/max) where a fixed value is needed: give it as { value: ... } to fly");
+  if (p.has_min() || p.has_max())
+    doc.fail(path, "is free (min/max) where a fixed value is needed: give it as { value: ... } to fly");
   if (!p.has_value() || !std::isfinite(p.value())) doc.fail(path, "has no finite value");
   return p.value();
 }
@@ -29,13 +30,18 @@ double param_value(const Document& doc, const Parameter& p, const FieldPath& pat
 PathLimits read_limits(const Document& doc, const PathConstraints& c, PathLimits limits, std::string_view name) {
   const auto set = [&](std::string_view field, bool has, double value, double& target, double scale) {
     if (!has) return;
-    if (!(value >= 0) || !std::isfinite(value)) doc.fail({{"flight"}, {name}, {field}}, fmt::format("must not be negative, not {}", value));
+    if (!(value >= 0) || !std::isfinite(value))
+      doc.fail({{"flight"}, {name}, {field}}, fmt::format("must not be negative, not {}", value));
     target = value * scale;
   };
-  set("max_dynamic_pressure_Pa", c.has_max_dynamic_pressure_pa(), c.max_dynamic_pressure_pa(), limits.max_dynamic_pressure_Pa, 1.0);
-  set("max_axial_acceleration_g", c.has_max_axial_acceleration_g(), c.max_axial_acceleration_g(), limits.max_axial_acceleration_g, 1.0);
-  set("max_angle_of_attack_deg", c.has_max_angle_of_attack_deg(), c.max_angle_of_attack_deg(), limits.max_angle_of_attack_rad, kPi / 180);
-  set("max_heat_flux_W_per_m2", c.has_max_heat_flux_w_per_m2(), c.max_heat_flux_w_per_m2(), limits.max_heat_flux_W_per_m2, 1.0);
+  set("max_dynamic_pressure_Pa", c.has_max_dynamic_pressure_pa(), c.max_dynamic_pressure_pa(),
+      limits.max_dynamic_pressure_Pa, 1.0);
+  set("max_axial_acceleration_g", c.has_max_axial_acceleration_g(), c.max_axial_acceleration_g(),
+      limits.max_axial_acceleration_g, 1.0);
+  set("max_angle_of_attack_deg", c.has_max_angle_of_attack_deg(), c.max_angle_of_attack_deg(),
+      limits.max_angle_of_attack_rad, kPi / 180);
+  set("max_heat_flux_W_per_m2", c.has_max_heat_flux_w_per_m2(), c.max_heat_flux_w_per_m2(),
+      limits.max_heat_flux_W_per_m2, 1.0);
   return limits;
 }
 
@@ -66,7 +72,8 @@ using ParamReader = std::function<double(const Parameter&, const FieldPath&)>;
   }
   if (mc.has_initial_speed_mps()) m.initial_speed_mps = mc.initial_speed_mps();
   if (mc.has_fairing_jettison_time_s()) {
-    if (!(mc.fairing_jettison_time_s() >= 0)) doc.fail({{"mission"}, {"fairing_jettison_time_s"}}, "must not be negative");
+    if (!(mc.fairing_jettison_time_s() >= 0))
+      doc.fail({{"mission"}, {"fairing_jettison_time_s"}}, "must not be negative");
     m.fairing_jettison_time_s = mc.fairing_jettison_time_s();
   }
   if (mc.has_ascent_throttle()) {
@@ -76,7 +83,8 @@ using ParamReader = std::function<double(const Parameter&, const FieldPath&)>;
     if (!(m.throttle.fraction > 0 && m.throttle.fraction <= 1)) doc.fail(at, "fraction must be in (0, 1]");
     if (m.throttle.to_altitude_m < m.throttle.from_altitude_m) doc.fail(at, "to_altitude_m is below from_altitude_m");
   }
-  if (!mc.has_target_orbit() || !mc.target_orbit().has_altitude_m()) doc.fail(mission_path, "has no target_orbit.altitude_m");
+  if (!mc.has_target_orbit() || !mc.target_orbit().has_altitude_m())
+    doc.fail(mission_path, "has no target_orbit.altitude_m");
   const auto& orbit = mc.target_orbit();
   if (!(orbit.altitude_m() > 0)) doc.fail({{"mission"}, {"target_orbit"}, {"altitude_m"}}, "must be positive");
   m.target_altitude_m = orbit.altitude_m();
@@ -90,12 +98,14 @@ using ParamReader = std::function<double(const Parameter&, const FieldPath&)>;
   if (orbit.has_inclination_deg() && !(orbit.inclination_deg() >= 0 && orbit.inclination_deg() <= 180))
     doc.fail(orbit_field("inclination_deg"), "must be between 0 and 180");
   if (orbit.has_max_eccentricity()) {
-    if (!(orbit.max_eccentricity() >= 0 && orbit.max_eccentricity() < 1)) doc.fail(orbit_field("max_eccentricity"), "must be in [0, 1)");
+    if (!(orbit.max_eccentricity() >= 0 && orbit.max_eccentricity() < 1))
+      doc.fail(orbit_field("max_eccentricity"), "must be in [0, 1)");
     m.max_eccentricity = orbit.max_eccentricity();
   }
   m.criterion = orbit.criterion() == TargetOrbit::THESIS ? OrbitCriterion::thesis : OrbitCriterion::orbit;
   if (orbit.has_altitude_tolerance()) {
-    if (!(orbit.altitude_tolerance() > 0 && orbit.altitude_tolerance() < 1)) doc.fail(orbit_field("altitude_tolerance"), "must be in (0, 1)");
+    if (!(orbit.altitude_tolerance() > 0 && orbit.altitude_tolerance() < 1))
+      doc.fail(orbit_field("altitude_tolerance"), "must be in (0, 1)");
     m.altitude_tolerance = orbit.altitude_tolerance();
   }
   if (orbit.has_inclination_tolerance_deg()) {
@@ -123,19 +133,22 @@ void read_flight_block(const Document& doc, const VehicleDesign& design, FlightI
   auto& m = in.mission;
   auto& p = in.plan;
   if (fl.has_relative_tolerance()) {
-    if (!(fl.relative_tolerance() > 0 && fl.relative_tolerance() < 1e-2)) doc.fail({{"flight"}, {"relative_tolerance"}}, "must be in (0, 0.01)");
+    if (!(fl.relative_tolerance() > 0 && fl.relative_tolerance() < 1e-2))
+      doc.fail({{"flight"}, {"relative_tolerance"}}, "must be in (0, 0.01)");
     s.relative_tolerance = fl.relative_tolerance();
   }
   s.earth.use_j2 = fl.use_j2();
-  s.nozzle_flow.thrust = fl.overexpanded_thrust() == Flight::THESIS ? OverexpandedThrust::thesis : OverexpandedThrust::separated_flow;
+  s.nozzle_flow.thrust =
+      fl.overexpanded_thrust() == Flight::THESIS ? OverexpandedThrust::thesis : OverexpandedThrust::separated_flow;
   if (fl.has_separation_pressure_ratio()) {
     if (!(fl.separation_pressure_ratio() > 0 && fl.separation_pressure_ratio() < 1))
       doc.fail({{"flight"}, {"separation_pressure_ratio"}}, "must be in (0, 1)");
     s.nozzle_flow.separation_pressure_ratio = fl.separation_pressure_ratio();
   }
   m.ascent = read_limits(doc, fl.ascent(), m.ascent, "ascent");
-  m.meco_altitude_above_downrange =
-      fl.ascent().has_meco_altitude_above_downrange() ? fl.ascent().meco_altitude_above_downrange() : design.reuse.mode == ::srlv::ReuseMode::rtls;
+  m.meco_altitude_above_downrange = fl.ascent().has_meco_altitude_above_downrange()
+                                        ? fl.ascent().meco_altitude_above_downrange()
+                                        : design.reuse.mode == ::srlv::ReuseMode::rtls;
 
   p.mode = design.reuse.mode;
   p.descent = read_limits(doc, fl.descent(), p.descent, "descent");
@@ -176,16 +189,19 @@ void read_return_plan(const Document& doc, const VehicleDesign& design, const Pa
   if (p.mode == ::srlv::ReuseMode::rtls) {
     p.boostback_time_s = need(r.has_boostback_time_s(), r.boostback_time_s(), "boostback_time_s");
   }
-  if (r.has_boostback_pitch_deg()) p.boostback_pitch_rad = deg_to_rad(param(r.boostback_pitch_deg(), {{"reuse"}, {"boostback_pitch_deg"}}));
+  if (r.has_boostback_pitch_deg())
+    p.boostback_pitch_rad = deg_to_rad(param(r.boostback_pitch_deg(), {{"reuse"}, {"boostback_pitch_deg"}}));
   if (r.has_yaw_deg()) p.yaw_rad = deg_to_rad(param(r.yaw_deg(), {{"reuse"}, {"yaw_deg"}}));
-  p.reentry_start_altitude_m = need(r.has_reentry_start_altitude_m(), r.reentry_start_altitude_m(), "reentry_start_altitude_m");
+  p.reentry_start_altitude_m =
+      need(r.has_reentry_start_altitude_m(), r.reentry_start_altitude_m(), "reentry_start_altitude_m");
   p.reentry_end_altitude_m = need(r.has_reentry_end_altitude_m(), r.reentry_end_altitude_m(), "reentry_end_altitude_m");
   if (r.has_reentry_target_speed_mps()) {
     if (!(r.reentry_target_speed_mps() > 0 && std::isfinite(r.reentry_target_speed_mps())))
       doc.fail({{"reuse"}, {"reentry_target_speed_mps"}}, "must be a positive speed");
     p.reentry_target_speed_mps = r.reentry_target_speed_mps();
   }
-  if (!r.has_landing_burn_start_altitude_m()) doc.fail(at, "has no landing_burn_start_altitude_m (fixed, or free to be solved)");
+  if (!r.has_landing_burn_start_altitude_m())
+    doc.fail(at, "has no landing_burn_start_altitude_m (fixed, or free to be solved)");
   const auto& landing = r.landing_burn_start_altitude_m();
   if (landing.has_min() || landing.has_max()) {
     if (!landing.has_min() || !landing.has_max() || !(landing.min() > 0) || landing.max() <= landing.min())
@@ -199,15 +215,19 @@ void read_return_plan(const Document& doc, const VehicleDesign& design, const Pa
   if (r.has_velocity_reduction_time_s()) {
     p.velocity_reduction_time_s = param(r.velocity_reduction_time_s(), {{"reuse"}, {"velocity_reduction_time_s"}});
   }
-  if (r.has_landing_downrange_m()) p.landing_downrange_m = param(r.landing_downrange_m(), {{"reuse"}, {"landing_downrange_m"}});
+  if (r.has_landing_downrange_m())
+    p.landing_downrange_m = param(r.landing_downrange_m(), {{"reuse"}, {"landing_downrange_m"}});
   if (auto fault = return_plan_fault(p)) doc.fail({{"reuse"}, {fault->field}}, fault->message);
 }
 
 }  // namespace
 
-FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs, FreeParameters free) {
+FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs,
+                                FreeParameters free) {
   const bool free_allowed = return_inputs == ReturnInputs::check || free == FreeParameters::mid_range;
-  const ParamReader param = [&](const Parameter& p, const FieldPath& path) { return param_value(doc, p, path, free_allowed); };
+  const ParamReader param = [&](const Parameter& p, const FieldPath& path) {
+    return param_value(doc, p, path, free_allowed);
+  };
   FlightInputs in;
   in.mission = read_mission(doc, param);
   read_flight_block(doc, design, in);

@@ -59,9 +59,9 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
   if (!p) doc.fail(child(at, "propellant"), fmt::format("no propellant data for {}", d.propellant));
   const bool solid = d.kind == ::srlv::StageKind::solid;
   if ((p->kind == PropellantKind::solid) != solid)
-    doc.fail(child(at, "propellant"), fmt::format("{} is a {} propellant, the stage is {}", d.propellant,
-                                                  p->kind == PropellantKind::solid ? "solid" : "liquid",
-                                                  solid ? "SOLID" : "LIQUID"));
+    doc.fail(child(at, "propellant"),
+             fmt::format("{} is a {} propellant, the stage is {}", d.propellant,
+                         p->kind == PropellantKind::solid ? "solid" : "liquid", solid ? "SOLID" : "LIQUID"));
   d.engines = s.has_engines() ? s.engines() : 1;
   if (d.engines < 1) doc.fail(child(at, "engines"), fmt::format("must be at least 1, not {}", d.engines));
   if (solid && d.engines != 1) doc.fail(child(at, "engines"), "a solid stage has one motor");
@@ -85,8 +85,9 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
   const double pe_bar = need(s.has_exit_pressure_bar(), s.exit_pressure_bar(), "exit_pressure_bar");
   check_positive_value("exit_pressure_bar", pe_bar);
   if (check_values && pe_bar >= pc_bar)
-    doc.fail(child(at, "exit_pressure_bar"),
-             fmt::format("{} bar is not below the chamber pressure {} bar: the nozzle would not expand", pe_bar, pc_bar));
+    doc.fail(
+        child(at, "exit_pressure_bar"),
+        fmt::format("{} bar is not below the chamber pressure {} bar: the nozzle would not expand", pe_bar, pc_bar));
   d.exit_pressure_Pa = bar_to_Pa(pe_bar);
 
   if (s.has_stage_diameter_m()) {
@@ -119,7 +120,6 @@ StageDesign read_stage(const Document& doc, const Stage& s, int k, const Propell
   return d;
 }
 
-
 }  // namespace
 
 ReuseDesign read_reuse(const Document& doc) {
@@ -128,7 +128,9 @@ ReuseDesign read_reuse(const Document& doc) {
   const auto& c = doc.config().reuse();
   const FieldPath at = {{"reuse"}};
   if (!c.has_mode()) doc.fail(at, "has no mode (EXPENDABLE, RTLS or DRL)");
-  r.mode = c.mode() == RTLS ? ::srlv::ReuseMode::rtls : c.mode() == DRL ? ::srlv::ReuseMode::drl : ::srlv::ReuseMode::expendable;
+  r.mode = c.mode() == RTLS  ? ::srlv::ReuseMode::rtls
+           : c.mode() == DRL ? ::srlv::ReuseMode::drl
+                             : ::srlv::ReuseMode::expendable;
   r.reserved_propellant_fraction = default_reserved_propellant_fraction(r.mode);
   override_fraction(doc, child(at, "reserved_propellant_fraction"), c.has_reserved_propellant_fraction(),
                     c.reserved_propellant_fraction(), r.reserved_propellant_fraction);
@@ -197,15 +199,18 @@ VehicleModelConstants read_model_constants(const Document& doc) {
   {
     const auto& f = cfg.model_factors();
     const FieldPath at = {{"model_factors"}};
-    override_positive(doc, child(at, "vacuum_thrust"), f.has_vacuum_thrust(), f.vacuum_thrust(), k.factors.engine.vacuum_thrust);
+    override_positive(doc, child(at, "vacuum_thrust"), f.has_vacuum_thrust(), f.vacuum_thrust(),
+                      k.factors.engine.vacuum_thrust);
     override_positive(doc, child(at, "isp"), f.has_isp(), f.isp(), k.factors.engine.isp);
     override_positive(doc, child(at, "stage_length"), f.has_stage_length(), f.stage_length(), k.factors.stage_length);
-    override_positive(doc, child(at, "stage_inert_mass"), f.has_stage_inert_mass(), f.stage_inert_mass(), k.factors.stage_inert_mass);
+    override_positive(doc, child(at, "stage_inert_mass"), f.has_stage_inert_mass(), f.stage_inert_mass(),
+                      k.factors.stage_inert_mass);
   }
   if (cfg.mass_model().has_correction_allocation())
-    k.correction_allocation = cfg.mass_model().correction_allocation() == PROPORTIONAL ? ::srlv::CorrectionAllocation::proportional
-                              : cfg.mass_model().correction_allocation() == EQUIPMENT  ? ::srlv::CorrectionAllocation::equipment
-                                                                                       : ::srlv::CorrectionAllocation::unpriced;
+    k.correction_allocation =
+        cfg.mass_model().correction_allocation() == PROPORTIONAL ? ::srlv::CorrectionAllocation::proportional
+        : cfg.mass_model().correction_allocation() == EQUIPMENT  ? ::srlv::CorrectionAllocation::equipment
+                                                                 : ::srlv::CorrectionAllocation::unpriced;
   return k;
 }
 

@@ -53,8 +53,8 @@ CsvTable::CsvTable(std::string_view text, std::string name) : name_(std::move(na
     }
     auto row = split(line);
     if (row.size() != header_.size())
-      throw InputError(fmt::format("{}: row {} has {} cells, the header has {}", name_, cells_.size() + 1,
-                                   row.size(), header_.size()));
+      throw InputError(fmt::format("{}: row {} has {} cells, the header has {}", name_, cells_.size() + 1, row.size(),
+                                   header_.size()));
     cells_.push_back(std::move(row));
   }
   if (header_.empty()) throw InputError(fmt::format("{}: no header line", name_));

@@ -18,7 +18,9 @@ std::vector<CostItem> cost_items(const Vehicle& vehicle, const CostParameters& p
     if (s.design.kind == StageKind::solid) {
       // Table 5.3: the casing's CER includes the propellant (and, Table 5.1, the nozzle).
       add("solid_casing", "solid_casing",
-          m.sum_kg({Element::motor_case, Element::case_insulation, Element::nozzle, Element::igniter}) + s.propellant_mass_kg, k);
+          m.sum_kg({Element::motor_case, Element::case_insulation, Element::nozzle, Element::igniter}) +
+              s.propellant_mass_kg,
+          k);
     }
     add("oxidizer_tank", "oxidizer_tank", m[Element::oxidizer_tank], k);
     add("fuel_tank", "fuel_tank", m[Element::fuel_tank], k);
@@ -32,8 +34,11 @@ std::vector<CostItem> cost_items(const Vehicle& vehicle, const CostParameters& p
     add("pipes", "pipes", m[Element::pipes], k);
     add("valves", "valves", m[Element::valves], k);
     add("stage_harness", "stage_harness", m[Element::stage_harness], k);
-    if (k == top) add_vehicle_level("equipment_bay", "interstage", m[Element::interstage]);  // Eq. 3.27, 3.30: the top stage's "interstage"
-    else add("interstage", "interstage", m[Element::interstage], k);
+    if (k == top)
+      add_vehicle_level("equipment_bay", "interstage",
+                        m[Element::interstage]);  // Eq. 3.27, 3.30: the top stage's "interstage"
+    else
+      add("interstage", "interstage", m[Element::interstage], k);
     add("pad_interface", "skirt", m[Element::pad_interface], k);
     add("reuse_hardware", "skirt", m[Element::reuse_hardware], k);
     const double avionics_kg = m[Element::avionics];

@@ -13,12 +13,15 @@
 namespace srlv {
 namespace {
 
-CostRange scaled(double value, const Cer& cer) { return {value, value * cer.error_factor(-1), value * cer.error_factor(+1)}; }
+CostRange scaled(double value, const Cer& cer) {
+  return {value, value * cer.error_factor(-1), value * cer.error_factor(+1)};
+}
 
 CostRange operator*(const CostRange& r, double f) { return {r.value * f, r.low * f, r.high * f}; }
 
 OperationsCost scaled(OperationsCost o, double f) {
-  for (double* x : {&o.ground, &o.propellant, &o.flight_and_mission, &o.transport, &o.fees_and_insurance, &o.indirect}) *x *= f;
+  for (double* x : {&o.ground, &o.propellant, &o.flight_and_mission, &o.transport, &o.fees_and_insurance, &o.indirect})
+    *x *= f;
   return o;
 }
 
@@ -33,7 +36,8 @@ OperationsCost operations_per_flight(const OperationsInputs& in, const CostParam
   ops.propellant = in.propellant_keur;
   const auto sw = p.switches();
   // Q_N: per stage (Table 5.5's 0.4N), or for the whole vehicle (the thesis's results).
-  const double complexity = p.complexity_per_stage_for(in.mode) * (sw.vehicle_complexity_not_per_stage ? 1.0 : in.stages);
+  const double complexity =
+      p.complexity_per_stage_for(in.mode) * (sw.vehicle_complexity_not_per_stage ? 1.0 : in.stages);
   ops.flight_and_mission = flight_and_mission_operations_keur(p, complexity, learning);
   ops.transport = transport_keur(p, gtow_Mg);
   ops.fees_and_insurance = fees_and_insurance_keur(p, in.payload_kg);
@@ -47,8 +51,11 @@ OperationsCost operations_per_flight(const OperationsInputs& in, const CostParam
 namespace {
 
 OperationsCost operations_cost(const Vehicle& v, const CostParameters& p, const PropellantCatalog& propellants) {
-  OperationsInputs in{.gtow_kg = v.gtow_kg, .payload_kg = v.payload_mass_kg, .stages = static_cast<double>(v.stages.size()),
-                      .mode = v.reuse.mode, .propellant_keur = 0};
+  OperationsInputs in{.gtow_kg = v.gtow_kg,
+                      .payload_kg = v.payload_mass_kg,
+                      .stages = static_cast<double>(v.stages.size()),
+                      .mode = v.reuse.mode,
+                      .propellant_keur = 0};
   for (const auto& s : v.stages) {
     if (s.design.kind != StageKind::liquid) continue;  // a solid's propellant is priced with its casing
     const auto& prop = propellants.get(s.design.propellant);
@@ -74,33 +81,40 @@ ConventionSwitches switches_for(CostConvention c) {
 
 const std::vector<ConventionDifference>& convention_differences() {
   static const std::vector<ConventionDifference> d = {
-      {"vehicle_items_with_first_stage", "avionics, power, adapter, fairing, equipment bay priced with stage 1 (amortised over its flights when reused)",
+      {"vehicle_items_with_first_stage",
+       "avionics, power, adapter, fairing, equipment bay priced with stage 1 (amortised over its flights when reused)",
        "priced with the top stage, built for every flight", &ConventionSwitches::vehicle_items_with_first_stage},
-      {"reused_stage_divided_twice", "reusable stage-1 manufacturing divided by its flights twice (Table 5.11)", "divided once",
-       &ConventionSwitches::reused_stage_divided_twice},
-      {"refurbishment_of_last_unit", "refurbishment a fraction of the last stage 1 built, per flight", "of the average stage 1, per flight (section 5.1.4)",
-       &ConventionSwitches::refurbishment_of_last_unit},
-      {"f0_of_two_stages", "f0 = 1.04^2 whatever the stages", "f0 = 1.04^N (section 5.1.2)", &ConventionSwitches::f0_of_two_stages},
-      {"vehicle_complexity_not_per_stage", "flight operations with Q_N = 0.4 (0.7 reusable) for the vehicle", "Q_N per stage (Table 5.5: 0.4N)",
-       &ConventionSwitches::vehicle_complexity_not_per_stage},
-      {"operations_not_converted", "operations in k EUR of 2015 shown as the output currency", "converted like every other cost",
-       &ConventionSwitches::operations_not_converted},
+      {"reused_stage_divided_twice", "reusable stage-1 manufacturing divided by its flights twice (Table 5.11)",
+       "divided once", &ConventionSwitches::reused_stage_divided_twice},
+      {"refurbishment_of_last_unit", "refurbishment a fraction of the last stage 1 built, per flight",
+       "of the average stage 1, per flight (section 5.1.4)", &ConventionSwitches::refurbishment_of_last_unit},
+      {"f0_of_two_stages", "f0 = 1.04^2 whatever the stages", "f0 = 1.04^N (section 5.1.2)",
+       &ConventionSwitches::f0_of_two_stages},
+      {"vehicle_complexity_not_per_stage", "flight operations with Q_N = 0.4 (0.7 reusable) for the vehicle",
+       "Q_N per stage (Table 5.5: 0.4N)", &ConventionSwitches::vehicle_complexity_not_per_stage},
+      {"operations_not_converted", "operations in k EUR of 2015 shown as the output currency",
+       "converted like every other cost", &ConventionSwitches::operations_not_converted},
   };
   return d;
 }
 
 std::vector<std::string> cost_parameter_problems(const CostParameters& p) {
   std::vector<std::string> out;
-  if (!(p.launches_per_year > 0)) out.push_back(fmt::format("launches_per_year is {}, it must be positive", p.launches_per_year));
+  if (!(p.launches_per_year > 0))
+    out.push_back(fmt::format("launches_per_year is {}, it must be positive", p.launches_per_year));
   if (p.total_launches < 1) out.push_back(fmt::format("total_launches is {}, it must be at least 1", p.total_launches));
-  if (p.first_stage_reuses < 1) out.push_back(fmt::format("first_stage_reuses is {}, it must be at least 1", p.first_stage_reuses));
+  if (p.first_stage_reuses < 1)
+    out.push_back(fmt::format("first_stage_reuses is {}, it must be at least 1", p.first_stage_reuses));
   if (p.first_stage_reuses > p.total_launches)
-    out.push_back(fmt::format("first_stage_reuses ({}) is above total_launches ({})", p.first_stage_reuses, p.total_launches));
+    out.push_back(
+        fmt::format("first_stage_reuses ({}) is above total_launches ({})", p.first_stage_reuses, p.total_launches));
   if (!(p.learning_factor > 0 && p.learning_factor <= 1))
     out.push_back(fmt::format("learning_factor is {}, it must be in (0, 1]", p.learning_factor));
   if (!(p.development_learning_factor > 0 && p.development_learning_factor <= 1))
-    out.push_back(fmt::format("development_learning_factor is {}, it must be in (0, 1]", p.development_learning_factor));
-  if (!(p.profit_margin >= 0)) out.push_back(fmt::format("profit_margin is {}, it must not be negative", p.profit_margin));
+    out.push_back(
+        fmt::format("development_learning_factor is {}, it must be in (0, 1]", p.development_learning_factor));
+  if (!(p.profit_margin >= 0))
+    out.push_back(fmt::format("profit_margin is {}, it must not be negative", p.profit_margin));
   return out;
 }
 
@@ -133,7 +147,8 @@ ElementCost ElementPricer::operator()(double tfu_unit_keur, int units, bool reus
     e.manufacturing /= reuses;
     // Refurbishment per flight: a fraction of the stage's average unit cost (section 5.1.4) or, as
     // the thesis's results, of the last unit built; in either case per flight of it.
-    const double basis = sw.refurbishment_of_last_unit ? per_unit_set * last_set_learning(units, vehicles, p_) / reuses : e.manufacturing;
+    const double basis = sw.refurbishment_of_last_unit ? per_unit_set * last_set_learning(units, vehicles, p_) / reuses
+                                                       : e.manufacturing;
     e.refurbishment = p_.refurbishment_fraction_for(mode_) * basis * (1.0 + mpa);
     if (sw.reused_stage_divided_twice) e.manufacturing /= reuses;  // Table 5.11's arithmetic
   }
@@ -141,7 +156,8 @@ ElementCost ElementPricer::operator()(double tfu_unit_keur, int units, bool reus
   return e;
 }
 
-CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const CerTable& cers, const PropellantCatalog& propellants) {
+CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const CerTable& cers,
+                            const PropellantCatalog& propellants) {
   const ReuseMode mode = v.reuse.mode;
   ElementPricer price_element(p, mode, v.stages.size());
   const auto sw = p.switches();
@@ -152,7 +168,8 @@ CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const Cer
     const Cer& cer = cers.get(item.cer);
     // A reusable first stage's units are built for first_stage_reuses flights each; vehicle-level
     // items fly with it only when they are priced with it (ConventionSwitches).
-    const bool reusable = item.stage == 0 && mode != ReuseMode::expendable && (!item.vehicle_level || sw.vehicle_items_with_first_stage);
+    const bool reusable =
+        item.stage == 0 && mode != ReuseMode::expendable && (!item.vehicle_level || sw.vehicle_items_with_first_stage);
     const auto e = price_element(cer.unit_cost_keur(item.unit_mass_kg), item.units, reusable);
     const ItemCost ic{item, scaled(e.tfu, cer), scaled(e.development, cer), scaled(e.manufacturing, cer)};
     c.development_mpa += e.development_mpa;
@@ -177,7 +194,8 @@ CostBreakdown price_vehicle(const Vehicle& v, const CostParameters& p, const Cer
   c.operations = operations_cost(v, p, propellants);
   c.recovery = p.recovery_fraction_for(mode) * c.operations.total();
   c.development_amortized = c.development.value / p.total_launches;
-  c.cost_per_flight = c.development_amortized + c.manufacturing.value + c.operations.total() + c.recovery + c.refurbishment;
+  c.cost_per_flight =
+      c.development_amortized + c.manufacturing.value + c.operations.total() + c.recovery + c.refurbishment;
   c.price_per_flight = (1.0 + p.profit_margin) * c.cost_per_flight;
   c.price_per_kg = c.price_per_flight / v.payload_mass_kg;
   return c;

@@ -18,7 +18,8 @@ double power_sum(long first, long last, double e) {
   const double a = static_cast<double>(k), b = static_cast<double>(last);
   const auto f = [e](double x) { return std::pow(x, e); };
   const auto df = [e](double x) { return e * std::pow(x, e - 1.0); };
-  const double integral = std::abs(e + 1.0) < 1e-12 ? std::log(b / a) : (std::pow(b, e + 1.0) - std::pow(a, e + 1.0)) / (e + 1.0);
+  const double integral =
+      std::abs(e + 1.0) < 1e-12 ? std::log(b / a) : (std::pow(b, e + 1.0) - std::pow(a, e + 1.0)) / (e + 1.0);
   return sum + integral + (f(a) + f(b)) / 2.0 + (df(b) - df(a)) / 12.0;
 }
 

@@ -62,12 +62,14 @@ MoneyConverter::MoneyConverter(std::string currency, int year) : currency_(std::
     throw InputError(fmt::format("no exchange or inflation data for {} {} (from {} to {})", currency_, year_,
                                  first_year(currency_), last_year(currency_)));
   const double usd_per_eur_2015 = lookup("cost/exchange_rates.csv", "usd_per_eur", kModelYear);
-  const double inflation = lookup("cost/inflation.csv", "index_fy2015", year_) /
-                           lookup("cost/inflation.csv", "index_fy2015", kModelYear);
+  const double inflation =
+      lookup("cost/inflation.csv", "index_fy2015", year_) / lookup("cost/inflation.csv", "index_fy2015", kModelYear);
   factor_ = usd_per_eur_2015 * inflation;
   if (currency_ == "EUR") factor_ /= lookup("cost/exchange_rates.csv", "usd_per_eur", year_);
 }
 
-std::string MoneyConverter::unit() const { return fmt::format("k {} ({}{})", currency_, currency_ == "USD" ? "FY" : "", year_); }
+std::string MoneyConverter::unit() const {
+  return fmt::format("k {} ({}{})", currency_, currency_ == "USD" ? "FY" : "", year_);
+}
 
 }  // namespace srlv

@@ -6,12 +6,13 @@ namespace srlv {
 
 double ground_operations_keur(const CostParameters& p, double gtow_Mg, double stages, double learning) {
   const auto& t = p.transcost;
-  return p.work_year_eur * 8.0 * std::pow(gtow_Mg, 0.67) * std::pow(p.launches_per_year, -0.9) * std::pow(stages, 0.7) * t.fc * t.fv *
-         learning * t.f8 * t.f11_operations / 1000.0;
+  return p.work_year_eur * 8.0 * std::pow(gtow_Mg, 0.67) * std::pow(p.launches_per_year, -0.9) * std::pow(stages, 0.7) *
+         t.fc * t.fv * learning * t.f8 * t.f11_operations / 1000.0;
 }
 
 double flight_and_mission_operations_keur(const CostParameters& p, double complexity, double learning) {
-  return p.work_year_eur * 20.0 * complexity * std::pow(p.launches_per_year, -0.65) * learning * p.transcost.f8 / 1000.0;
+  return p.work_year_eur * 20.0 * complexity * std::pow(p.launches_per_year, -0.65) * learning * p.transcost.f8 /
+         1000.0;
 }
 
 double transport_keur(const CostParameters& p, double gtow_Mg) { return p.transport_eur_per_kg * gtow_Mg; }

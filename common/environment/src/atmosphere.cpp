@@ -11,22 +11,22 @@ namespace srlv {
 namespace {
 
 // Constants of the standard (COESA 1976, Table 2 and section 1.2).
-constexpr double kEarthRadiusUs76_m = 6356766.0;   // r0, for geopotential altitude
-constexpr double kGasConstant = 8.31432;           // R*, J/(mol K)
-constexpr double kMolarMassSeaLevel = 0.0289644;   // M0, kg/mol
+constexpr double kEarthRadiusUs76_m = 6356766.0;  // r0, for geopotential altitude
+constexpr double kGasConstant = 8.31432;          // R*, J/(mol K)
+constexpr double kMolarMassSeaLevel = 0.0289644;  // M0, kg/mol
 constexpr double kGamma = 1.4;
 constexpr double kGM_over_R = kStandardGravity_mps2 * kMolarMassSeaLevel / kGasConstant;  // K/m
 
 struct Layer {
-  double base_m;       // geopotential
+  double base_m;  // geopotential
   double lapse_K_per_m;
   double base_temperature_K;
   double base_pressure_Pa;
 };
 // Table 4 of the standard.
-constexpr Layer kLayers[] = {{0, -6.5e-3, 288.15, 101325.0},     {11000, 0.0, 216.65, 22632.06},
-                             {20000, 1.0e-3, 216.65, 5474.889},  {32000, 2.8e-3, 228.65, 868.0187},
-                             {47000, 0.0, 270.65, 110.9063},     {51000, -2.8e-3, 270.65, 66.93887},
+constexpr Layer kLayers[] = {{0, -6.5e-3, 288.15, 101325.0},    {11000, 0.0, 216.65, 22632.06},
+                             {20000, 1.0e-3, 216.65, 5474.889}, {32000, 2.8e-3, 228.65, 868.0187},
+                             {47000, 0.0, 270.65, 110.9063},    {51000, -2.8e-3, 270.65, 66.93887},
                              {71000, -2.0e-3, 214.65, 3.956420}};
 
 double sutherland_viscosity(double temperature_K) {
@@ -52,7 +52,8 @@ Us76Atmosphere::Us76Atmosphere() {
   const char* path = "environment/us76_above_86km.csv";
   const CsvTable t(data::embedded_file(path), path);
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    Band b{t.number(r, "z_km"), {t.number(r, "a"), t.number(r, "b"), t.number(r, "c"), t.number(r, "d"), t.number(r, "e")}};
+    Band b{t.number(r, "z_km"),
+           {t.number(r, "a"), t.number(r, "b"), t.number(r, "c"), t.number(r, "d"), t.number(r, "e")}};
     (t.cell(r, "quantity") == "p" ? pressure_ : density_).push_back(b);
   }
 }
@@ -65,9 +66,10 @@ AtmosphereState Us76Atmosphere::at(double z_m) const {
     while (i + 1 < std::size(kLayers) && h >= kLayers[i + 1].base_m) ++i;
     const Layer& l = kLayers[i];
     const double molecular_temperature = l.base_temperature_K + l.lapse_K_per_m * (h - l.base_m);
-    s.pressure_Pa = l.lapse_K_per_m == 0.0
-                        ? l.base_pressure_Pa * std::exp(-kGM_over_R * (h - l.base_m) / l.base_temperature_K)
-                        : l.base_pressure_Pa * std::pow(l.base_temperature_K / molecular_temperature, kGM_over_R / l.lapse_K_per_m);
+    s.pressure_Pa =
+        l.lapse_K_per_m == 0.0
+            ? l.base_pressure_Pa * std::exp(-kGM_over_R * (h - l.base_m) / l.base_temperature_K)
+            : l.base_pressure_Pa * std::pow(l.base_temperature_K / molecular_temperature, kGM_over_R / l.lapse_K_per_m);
     s.density_kgpm3 = s.pressure_Pa * kMolarMassSeaLevel / (kGasConstant * molecular_temperature);
     s.speed_of_sound_mps = std::sqrt(kGamma * kGasConstant * molecular_temperature / kMolarMassSeaLevel);
     // M/M0 falls from 1 at 80 km to 0.999579 at 86 km (Table 8).

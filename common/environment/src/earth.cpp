@@ -19,10 +19,12 @@ Vec3 gravity_mps2(const EarthModel& earth, const Vec3& r) {
   return g;
 }
 
-Vec3 earth_fixed_point_m(const EarthModel& earth, double latitude_rad, double longitude_rad, double altitude_m, double t_s) {
+Vec3 earth_fixed_point_m(const EarthModel& earth, double latitude_rad, double longitude_rad, double altitude_m,
+                         double t_s) {
   const double radius = earth.radius_m + altitude_m;
   const double lon = longitude_rad + earth.rotation_rate_radps * t_s;
-  return radius * Vec3(std::cos(latitude_rad) * std::cos(lon), std::cos(latitude_rad) * std::sin(lon), std::sin(latitude_rad));
+  return radius *
+         Vec3(std::cos(latitude_rad) * std::cos(lon), std::cos(latitude_rad) * std::sin(lon), std::sin(latitude_rad));
 }
 
 Vec3 earth_rotation_velocity_mps(const EarthModel& earth, const Vec3& r) {
@@ -54,7 +56,8 @@ double great_circle_distance_m(const EarthModel& earth, double lat1, double lon1
   return 2 * earth.radius_m * std::asin(std::min(1.0, std::sqrt(h)));
 }
 
-double launch_azimuth_rad(const EarthModel& earth, double latitude_rad, double inclination_rad, double orbital_speed_mps) {
+double launch_azimuth_rad(const EarthModel& earth, double latitude_rad, double inclination_rad,
+                          double orbital_speed_mps) {
   const double s = std::cos(inclination_rad) / std::cos(latitude_rad);
   if (std::abs(s) > 1.0) return std::numeric_limits<double>::quiet_NaN();
   const double inertial = std::asin(s);  // clockwise from north, north-going
@@ -64,13 +67,15 @@ double launch_azimuth_rad(const EarthModel& earth, double latitude_rad, double i
   return std::atan2(east, north);
 }
 
-double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad, double orbital_speed_mps) {
+double inertial_azimuth_rad(const EarthModel& earth, double latitude_rad, double ground_azimuth_rad,
+                            double orbital_speed_mps) {
   const double surface_speed_mps = earth.rotation_rate_radps * earth.radius_m * std::cos(latitude_rad);
   // The relative speed along the ground azimuth that, with the surface speed, makes orbital_speed_mps.
   const double along_east = std::sin(ground_azimuth_rad), along_north = std::cos(ground_azimuth_rad);
   // |u a + s e| = V  =>  u^2 + 2 u s a_e + s^2 - V^2 = 0
   const double b = surface_speed_mps * along_east;
-  const double u = -b + std::sqrt(b * b - surface_speed_mps * surface_speed_mps + orbital_speed_mps * orbital_speed_mps);
+  const double u =
+      -b + std::sqrt(b * b - surface_speed_mps * surface_speed_mps + orbital_speed_mps * orbital_speed_mps);
   return std::atan2(u * along_east + surface_speed_mps, u * along_north);
 }
 

@@ -64,7 +64,8 @@ Archipelago::State Archipelago::state() const {
 }
 
 void Archipelago::restore(const State& s) {
-  if (s.islands.size() != islands_.size()) throw std::invalid_argument("archipelago: a checkpoint of another number of islands");
+  if (s.islands.size() != islands_.size())
+    throw std::invalid_argument("archipelago: a checkpoint of another number of islands");
   for (std::size_t k = 0; k < islands_.size(); ++k) islands_[k].restore(s.islands[k]);
   generation_ = s.generation;
   progress_.restore(s.last_improvement, s.best_objective);

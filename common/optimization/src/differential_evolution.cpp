@@ -12,16 +12,17 @@ namespace srlv::optim {
 DifferentialEvolution::DifferentialEvolution(Bounds bounds, DeSettings settings)
     : bounds_(std::move(bounds)), settings_(settings), random_(settings.seed) {
   if (bounds_.size() == 0 || bounds_.lower.size() != bounds_.upper.size())
-    throw InputError(fmt::format("differential evolution: the bounds are empty or of different sizes "
-                                 "({} lower, {} upper)",
-                                 bounds_.lower.size(), bounds_.upper.size()));
+    throw InputError(
+        fmt::format("differential evolution: the bounds are empty or of different sizes "
+                    "({} lower, {} upper)",
+                    bounds_.lower.size(), bounds_.upper.size()));
   for (std::size_t i = 0; i < bounds_.size(); ++i)
     if (!(bounds_.lower[i] <= bounds_.upper[i]))
       throw InputError(fmt::format("differential evolution: lower bound {} ({}) is above the upper ({})", i,
                                    bounds_.lower[i], bounds_.upper[i]));
   if (settings_.population < 5)
-    throw InputError(fmt::format("differential evolution needs a population of at least 5, not {}",
-                                 settings_.population));
+    throw InputError(
+        fmt::format("differential evolution needs a population of at least 5, not {}", settings_.population));
   if (!(settings_.F > 0 && settings_.F <= 2) || !(settings_.CR >= 0 && settings_.CR <= 1))
     throw InputError(fmt::format("differential evolution: F must be in (0, 2] and CR in [0, 1], not F {} and CR {}",
                                  settings_.F, settings_.CR));
@@ -103,7 +104,14 @@ std::vector<Member> DifferentialEvolution::best() const {
 }
 
 DeState DifferentialEvolution::state() const {
-  return {population_, F_, CR_, random_.state(), generation_, evaluations_, progress_.last_improvement(), progress_.best_objective()};
+  return {population_,
+          F_,
+          CR_,
+          random_.state(),
+          generation_,
+          evaluations_,
+          progress_.last_improvement(),
+          progress_.best_objective()};
 }
 
 void DifferentialEvolution::restore(const DeState& s) {
@@ -111,7 +119,8 @@ void DifferentialEvolution::restore(const DeState& s) {
   if (s.population.size() != np || s.F.size() != np || s.CR.size() != np)
     throw std::invalid_argument("differential evolution: a checkpoint of another population size");
   for (const auto& m : s.population)
-    if (m.x.size() != bounds_.size()) throw std::invalid_argument("differential evolution: a checkpoint of another problem size");
+    if (m.x.size() != bounds_.size())
+      throw std::invalid_argument("differential evolution: a checkpoint of another problem size");
   population_ = s.population;
   F_ = s.F;
   CR_ = s.CR;

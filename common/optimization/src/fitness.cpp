@@ -38,8 +38,8 @@ bool Progress::done(const StoppingRules& s, long generation, long evaluations) c
 
 void check_told(std::size_t told, std::size_t asked, const char* algorithm) {
   if (told != asked)
-    throw std::invalid_argument(std::string(algorithm) + ": told " + std::to_string(told) + " fitness values for " + std::to_string(asked) +
-                                " candidates");
+    throw std::invalid_argument(std::string(algorithm) + ": told " + std::to_string(told) + " fitness values for " +
+                                std::to_string(asked) + " candidates");
 }
 
 void run(Algorithm& algorithm, BatchEvaluator& evaluator, const std::function<void(const Algorithm&)>& progress) {

@@ -62,18 +62,20 @@ std::vector<int> pareto_ranks(const std::vector<Member>& m) {
   return rank;
 }
 
-HarmonySearch::HarmonySearch(Bounds bounds, IhsSettings settings) : bounds_(std::move(bounds)), settings_(settings), random_(settings.seed) {
+HarmonySearch::HarmonySearch(Bounds bounds, IhsSettings settings)
+    : bounds_(std::move(bounds)), settings_(settings), random_(settings.seed) {
   const auto& s = settings_;
   if (bounds_.size() == 0 || bounds_.lower.size() != bounds_.upper.size())
-    throw InputError(fmt::format("harmony search: bad bounds ({} lower, {} upper)", bounds_.lower.size(),
-                                 bounds_.upper.size()));
+    throw InputError(
+        fmt::format("harmony search: bad bounds ({} lower, {} upper)", bounds_.lower.size(), bounds_.upper.size()));
   if (s.memory_size < 2)
     throw InputError(fmt::format("harmony search needs a memory of at least 2, not {}", s.memory_size));
   if (s.batch < 1) throw InputError(fmt::format("harmony search needs a batch of at least 1, not {}", s.batch));
   if (!(s.hmcr >= 0 && s.hmcr <= 1) || !(s.par_min <= s.par_max) || !(s.bw_min > 0 && s.bw_min <= s.bw_max))
-    throw InputError(fmt::format("harmony search: HMCR in [0, 1], par_min <= par_max, 0 < bw_min <= bw_max, "
-                                 "not HMCR {}, par {} to {}, bw {} to {}",
-                                 s.hmcr, s.par_min, s.par_max, s.bw_min, s.bw_max));
+    throw InputError(
+        fmt::format("harmony search: HMCR in [0, 1], par_min <= par_max, 0 < bw_min <= bw_max, "
+                    "not HMCR {}, par {} to {}, bw {} to {}",
+                    s.hmcr, s.par_min, s.par_max, s.bw_min, s.bw_max));
 }
 
 std::vector<Vector> HarmonySearch::ask() {
@@ -87,7 +89,8 @@ std::vector<Vector> HarmonySearch::ask() {
     }
     return pending_;
   }
-  const double progress = std::min(1.0, static_cast<double>(evaluations_) / static_cast<double>(std::max(1L, settings_.improvisations)));
+  const double progress =
+      std::min(1.0, static_cast<double>(evaluations_) / static_cast<double>(std::max(1L, settings_.improvisations)));
   const double par = settings_.par_min + (settings_.par_max - settings_.par_min) * progress;
   const double bw = settings_.bw_max * std::exp(std::log(settings_.bw_min / settings_.bw_max) * progress);
   for (int k = 0; k < settings_.batch; ++k) {
@@ -108,7 +111,8 @@ std::vector<Vector> HarmonySearch::ask() {
 
 void HarmonySearch::admit(const Member& m) {
   if (m.f.objectives.size() == 1) {
-    auto worst = std::max_element(memory_.begin(), memory_.end(), [](const Member& a, const Member& b) { return better(a.f, b.f); });
+    auto worst = std::max_element(memory_.begin(), memory_.end(),
+                                  [](const Member& a, const Member& b) { return better(a.f, b.f); });
     if (better(m.f, worst->f)) *worst = m;
     return;
   }
@@ -141,7 +145,8 @@ bool HarmonySearch::done() const {
 std::vector<Member> HarmonySearch::best() const {
   if (memory_.empty()) return {};
   if (memory_.front().f.objectives.size() == 1)
-    return {*std::min_element(memory_.begin(), memory_.end(), [](const Member& a, const Member& b) { return better(a.f, b.f); })};
+    return {*std::min_element(memory_.begin(), memory_.end(),
+                              [](const Member& a, const Member& b) { return better(a.f, b.f); })};
   const auto ranks = pareto_ranks(memory_);
   std::vector<Member> front;
   for (std::size_t i = 0; i < memory_.size(); ++i)

@@ -69,7 +69,8 @@ void ThreadPool::parallel_for(std::size_t n, const std::function<void(std::size_
   if (failure_) std::rethrow_exception(failure_);  // a bug, not a physics failure: physics failures are results
 }
 
-ThreadEvaluator::ThreadEvaluator(Function function, unsigned threads) : function_(std::move(function)), pool_(threads) {}
+ThreadEvaluator::ThreadEvaluator(Function function, unsigned threads)
+    : function_(std::move(function)), pool_(threads) {}
 
 std::vector<Fitness> ThreadEvaluator::evaluate(std::span<const Vector> batch) {
   std::vector<Fitness> out(batch.size());

@@ -25,7 +25,8 @@ const config::Parameter* parameter_at(const Message& m, const FieldDescriptor* f
 
 config::Parameter* mutable_parameter_at(Message& m, const FieldDescriptor* f, int index) {
   const Reflection* r = m.GetReflection();
-  return static_cast<config::Parameter*>(index >= 0 ? r->MutableRepeatedMessage(&m, f, index) : r->MutableMessage(&m, f));
+  return static_cast<config::Parameter*>(index >= 0 ? r->MutableRepeatedMessage(&m, f, index)
+                                                    : r->MutableMessage(&m, f));
 }
 
 }  // namespace
@@ -68,11 +69,13 @@ DesignSpace::DesignSpace(const config::Document& doc, Scope scope, std::vector<s
 
 config::Config DesignSpace::fill(const config::Config& base, std::span<const double> x) const {
   if (x.size() != entries_.size())
-    throw std::invalid_argument(fmt::format("a design vector of {} values for {} free parameters", x.size(), entries_.size()));
+    throw std::invalid_argument(
+        fmt::format("a design vector of {} values for {} free parameters", x.size(), entries_.size()));
   config::Config out = base;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const auto& e = entries_[i];
-    Message& m = e.stage >= 0 ? static_cast<Message&>(*out.mutable_stage(e.stage)) : static_cast<Message&>(*out.mutable_reuse());
+    Message& m =
+        e.stage >= 0 ? static_cast<Message&>(*out.mutable_stage(e.stage)) : static_cast<Message&>(*out.mutable_reuse());
     auto* p = mutable_parameter_at(m, m.GetDescriptor()->FindFieldByNumber(e.field), e.index);
     p->Clear();
     p->set_value(x[i]);
@@ -83,12 +86,21 @@ config::Config DesignSpace::fill(const config::Config& base, std::span<const dou
 DesignSpace::Variable DesignSpace::variable_of(std::string_view field) {
   using V = Variable;
   static constexpr std::array<std::pair<std::string_view, V>, 16> kFields = {{
-      {"chamber_pressure_bar", V::chamber_pressure}, {"exit_pressure_bar", V::exit_pressure},
-      {"stage_diameter_m", V::stage_diameter}, {"exit_diameter_m", V::exit_diameter}, {"burn_time_s", V::burn_time},
-      {"coast_time_s", V::coast_time}, {"mixture_ratio", V::mixture_ratio}, {"pitch_deg", V::pitch},
-      {"boostback_time_s", V::boostback_time}, {"boostback_pitch_deg", V::boostback_pitch}, {"yaw_deg", V::yaw},
-      {"reentry_start_altitude_m", V::reentry_start_altitude}, {"reentry_end_altitude_m", V::reentry_end_altitude},
-      {"landing_burn_start_altitude_m", V::landing_burn_start_altitude}, {"landing_downrange_m", V::landing_downrange},
+      {"chamber_pressure_bar", V::chamber_pressure},
+      {"exit_pressure_bar", V::exit_pressure},
+      {"stage_diameter_m", V::stage_diameter},
+      {"exit_diameter_m", V::exit_diameter},
+      {"burn_time_s", V::burn_time},
+      {"coast_time_s", V::coast_time},
+      {"mixture_ratio", V::mixture_ratio},
+      {"pitch_deg", V::pitch},
+      {"boostback_time_s", V::boostback_time},
+      {"boostback_pitch_deg", V::boostback_pitch},
+      {"yaw_deg", V::yaw},
+      {"reentry_start_altitude_m", V::reentry_start_altitude},
+      {"reentry_end_altitude_m", V::reentry_end_altitude},
+      {"landing_burn_start_altitude_m", V::landing_burn_start_altitude},
+      {"landing_downrange_m", V::landing_downrange},
       {"velocity_reduction_time_s", V::velocity_reduction_time},
   }};
   for (const auto& [name, variable] : kFields)
@@ -99,7 +111,8 @@ DesignSpace::Variable DesignSpace::variable_of(std::string_view field) {
 void DesignSpace::apply(std::span<const double> x, VehicleDesign& design, config::FlightInputs& flight,
                         const std::vector<bool>& diameter_of_stage_below) const {
   if (x.size() != entries_.size())
-    throw std::invalid_argument(fmt::format("a design vector of {} values for {} free parameters", x.size(), entries_.size()));
+    throw std::invalid_argument(
+        fmt::format("a design vector of {} values for {} free parameters", x.size(), entries_.size()));
   using V = Variable;
   auto& plan = flight.plan;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
@@ -115,7 +128,9 @@ void DesignSpace::apply(std::span<const double> x, VehicleDesign& design, config
         case V::burn_time: stage.burn_time_s = v; break;
         case V::coast_time: stage.coast_time_s = v; break;
         case V::mixture_ratio: stage.mixture_ratio = v; break;
-        case V::pitch: flight.mission.pitch_deg[static_cast<std::size_t>(e.stage)][static_cast<std::size_t>(e.index)] = v; break;
+        case V::pitch:
+          flight.mission.pitch_deg[static_cast<std::size_t>(e.stage)][static_cast<std::size_t>(e.index)] = v;
+          break;
         default: break;  // a reuse field: not in a stage
       }
       continue;
@@ -136,7 +151,8 @@ void DesignSpace::apply(std::span<const double> x, VehicleDesign& design, config
     }
   }
   for (std::size_t k = 1; k < design.stages.size(); ++k)
-    if (k < diameter_of_stage_below.size() && diameter_of_stage_below[k]) design.stages[k].diameter_m = design.stages[k - 1].diameter_m;
+    if (k < diameter_of_stage_below.size() && diameter_of_stage_below[k])
+      design.stages[k].diameter_m = design.stages[k - 1].diameter_m;
 }
 
 }  // namespace srlv::problem

@@ -32,25 +32,30 @@ bool flies_return(Flights flights, const ReturnPlan& plan, const AscentResult& a
 
 ProblemInputs read_problem_inputs(const config::Document& doc, InputsOf what, FlightInputsOf flight) {
   const auto cost = config::read_cost_parameters(doc);
-  ProblemInputs in{ProblemModels{config::with_config_prices(doc, PropellantCatalog::builtin()), config::read_model_constants(doc), cost,
-                                 CerTable::builtin(), MoneyConverter(cost.currency, cost.year), read_vehicle_limits(doc)},
-                   {}};
+  ProblemInputs in{
+      ProblemModels{config::with_config_prices(doc, PropellantCatalog::builtin()), config::read_model_constants(doc),
+                    cost, CerTable::builtin(), MoneyConverter(cost.currency, cost.year), read_vehicle_limits(doc)},
+      {}};
   const auto free = what == InputsOf::problem ? config::FreeParameters::mid_range : config::FreeParameters::refused;
   in.design.vehicle = config::read_vehicle_design(doc, in.models.propellants, free);
   if (flight != FlightInputsOf::none)
     in.design.flight = config::read_flight_inputs(
-        doc, in.design.vehicle, flight == FlightInputsOf::ascent ? config::ReturnInputs::skip : config::ReturnInputs::read, free);
+        doc, in.design.vehicle,
+        flight == FlightInputsOf::ascent ? config::ReturnInputs::skip : config::ReturnInputs::read, free);
   for (int k = 0; k < doc.config().stage_size(); ++k)
     in.design.diameter_of_stage_below.push_back(k > 0 && !doc.config().stage(k).has_stage_diameter_m());
   return in;
 }
 
-std::optional<std::string> vehicle_limit_fault(const Vehicle& v, const VehicleLimits& limits, const NozzleFlowModel& nozzle_flow) {
+std::optional<std::string> vehicle_limit_fault(const Vehicle& v, const VehicleLimits& limits,
+                                               const NozzleFlowModel& nozzle_flow) {
   const Stage& first = v.stages.front();
-  const double lift_off_thrust_N = first.design.engines * thrust_at_ambient(first.engine, kSeaLevelPressure_Pa, 1.0, nozzle_flow).thrust_N;
+  const double lift_off_thrust_N =
+      first.design.engines * thrust_at_ambient(first.engine, kSeaLevelPressure_Pa, 1.0, nozzle_flow).thrust_N;
   if (lift_off_thrust_N <= v.gtow_kg * kStandardGravity_mps2) return "lift-off thrust below weight";
   for (std::size_t k = 0; k < v.stages.size(); ++k)
-    if (v.stages[k].design.propellant == "LOX_LH2" && v.stages[k].engine.expansion_ratio > limits.max_lh2_expansion_ratio)
+    if (v.stages[k].design.propellant == "LOX_LH2" &&
+        v.stages[k].engine.expansion_ratio > limits.max_lh2_expansion_ratio)
       return fmt::format("stage {}: LH2 expansion ratio {:.0f} above {:.0f}", k + 1, v.stages[k].engine.expansion_ratio,
                          limits.max_lh2_expansion_ratio);
   return std::nullopt;

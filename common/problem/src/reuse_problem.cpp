@@ -15,7 +15,10 @@ optim::Fitness return_fitness(const DescentResult& d) {
   if (!d.flown) return {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness}, 0};
   const double v = d.landing_speed_mps;
   const double dd = std::isnan(d.landing_distance_m) ? 0.0 : d.landing_distance_m;
-  double p = (v > 400 && dd > 50e3) ? 1e12 : (v > 100 && dd > 10e3) ? 1e9 : (v > 40 && dd > 5e3) ? 1e6 : 1.0;  // Eq. 6.11
+  double p = (v > 400 && dd > 50e3)   ? 1e12
+             : (v > 100 && dd > 10e3) ? 1e9
+             : (v > 40 && dd > 5e3)   ? 1e6
+                                      : 1.0;                         // Eq. 6.11
   if (!d.violations.empty()) p = std::max(p, kPenaltyMultiplier);  // a descent path constraint broken (section 4.3)
   if (infeasible_return(d)) p = std::max(p, kPenaltyMultiplier);
   return {{p * std::abs(d.landing_altitude_m), p * v, p * dd}, 0};  // Eq. 6.8-6.10
@@ -37,9 +40,10 @@ ReuseProblem::ReuseProblem(const config::Document& doc) {
   DesignSpace space(doc, Scope::return_trajectory, {"landing_burn_start_altitude_m"});
   const EvaluationOptions ascent_only{.flights = Flights::ascent};
   auto flown = problem::evaluate(inputs, ascent_only);
-  if (!flown.built()) throw std::invalid_argument("the reuse problem needs a feasible vehicle: " + flown.infeasible_reason);
-  p_ = std::make_unique<Prepared>(Prepared{doc.config(), std::move(space), std::move(inputs.design), std::move(*flown.vehicle),
-                                           std::move(*flown.ascent)});
+  if (!flown.built())
+    throw std::invalid_argument("the reuse problem needs a feasible vehicle: " + flown.infeasible_reason);
+  p_ = std::make_unique<Prepared>(Prepared{doc.config(), std::move(space), std::move(inputs.design),
+                                           std::move(*flown.vehicle), std::move(*flown.ascent)});
 }
 
 ReuseProblem::~ReuseProblem() = default;
@@ -53,7 +57,8 @@ ReuseEvaluation ReuseProblem::evaluate(std::span<const double> x) const {
   p_->space.apply(x, candidate.vehicle, candidate.flight, candidate.diameter_of_stage_below);
   const auto& flight = candidate.flight;
   if (return_plan_fault(flight.plan)) {
-    out.fitness = {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness}, 0};  // e.g. a re-entry burn ending above its start
+    out.fitness = {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness},
+                   0};  // e.g. a re-entry burn ending above its start
     return out;
   }
   out.descent = simulate_return(p_->vehicle, flight.mission, p_->ascent, flight.plan, flight.settings);

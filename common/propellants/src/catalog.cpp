@@ -21,9 +21,12 @@ Propellant propellant_from_table(std::string_view csv_text, std::string table_na
     p.oxidizer_price_eur_per_kg = table.meta_number("oxidizer_price_eur_per_kg");
     p.fuel_price_eur_per_kg = table.meta_number("fuel_price_eur_per_kg");
     const auto& relations = table.meta("engine_relations");
-    if (relations == "RP1") p.engine_relations = EngineRelations::hydrocarbon;
-    else if (relations == "LH2") p.engine_relations = EngineRelations::hydrogen;
-    else throw InputError(fmt::format("{}: engine_relations is '{}', not RP1 or LH2", table_name, relations));
+    if (relations == "RP1")
+      p.engine_relations = EngineRelations::hydrocarbon;
+    else if (relations == "LH2")
+      p.engine_relations = EngineRelations::hydrogen;
+    else
+      throw InputError(fmt::format("{}: engine_relations is '{}', not RP1 or LH2", table_name, relations));
   } else if (kind == "solid") {
     p.kind = PropellantKind::solid;
     p.propellant_density_kg_per_m3 = table.meta_number("propellant_density_kg_per_m3");

@@ -50,8 +50,10 @@ CeaTable::CeaTable(std::string_view csv_text, std::string name) : name_(std::mov
   mixture_ratios_ = sorted_unique(ratios);
   const std::size_t np = pressures_Pa_.size(), nr = mixture_ratios_.size();
   if (table.rows() != np * nr || np < 2)
-    throw InputError(fmt::format("{}: the rows do not form a full grid of chamber pressure and mixture ratio "
-                                 "({} rows for {} x {} values)", name_, table.rows(), np, nr));
+    throw InputError(
+        fmt::format("{}: the rows do not form a full grid of chamber pressure and mixture ratio "
+                    "({} rows for {} x {} values)",
+                    name_, table.rows(), np, nr));
   grid_.assign(np * nr, ChamberState{});
   std::vector<bool> filled(np * nr, false);
   for (std::size_t r = 0; r < table.rows(); ++r) {
@@ -69,8 +71,8 @@ ChamberState CeaTable::at(double chamber_pressure_Pa, double mixture_ratio) cons
                                  pressures_Pa_.back() / kPascalPerBar));
   const std::size_t nr = mixture_ratios_.size();
   if (nr > 1 && !mixture_ratio_range().contains(mixture_ratio))
-    throw InputError(fmt::format("mixture ratio {:.4g} is outside the {} data ({:.4g} to {:.4g})", mixture_ratio,
-                                 name_, mixture_ratios_.front(), mixture_ratios_.back()));
+    throw InputError(fmt::format("mixture ratio {:.4g} is outside the {} data ({:.4g} to {:.4g})", mixture_ratio, name_,
+                                 mixture_ratios_.front(), mixture_ratios_.back()));
   const auto [ip, tp] = bracket(pressures_Pa_, chamber_pressure_Pa);
   const auto [ir, tr] = bracket(mixture_ratios_, mixture_ratio);
   const auto& g = grid_;

@@ -12,14 +12,16 @@ double engine_length_m(double thrust_vac_N, EngineRelations relations) {
 }
 
 double engine_mass_kg(double thrust_vac_N, EngineRelations relations) {
-  return relations == EngineRelations::hydrocarbon ? 1.104e-3 * thrust_vac_N + 27.702
-                                                   : 1.866e-10 * thrust_vac_N * thrust_vac_N + 0.00130 * thrust_vac_N + 77.4;
+  return relations == EngineRelations::hydrocarbon
+             ? 1.104e-3 * thrust_vac_N + 27.702
+             : 1.866e-10 * thrust_vac_N * thrust_vac_N + 0.00130 * thrust_vac_N + 77.4;
 }
 
 double intertank_mass_kg(double diameter_m, bool first_stage, double length_per_diameter) {
   const double area_m2 = kPi * diameter_m * diameter_m * length_per_diameter;
   const double diameter_ft = kFeetPerMetre * diameter_m;
-  return first_stage ? 5.4015 * area_m2 * std::pow(diameter_ft, 0.5169) : 3.8664 * area_m2 * std::pow(diameter_ft, 0.6025);
+  return first_stage ? 5.4015 * area_m2 * std::pow(diameter_ft, 0.5169)
+                     : 3.8664 * area_m2 * std::pow(diameter_ft, 0.6025);
 }
 
 LiquidStageSizing size_liquid_stage(const LiquidStageInput& in, const LiquidStageConstants& c) {
@@ -33,13 +35,15 @@ LiquidStageSizing size_liquid_stage(const LiquidStageInput& in, const LiquidStag
   const double section_m2 = kPi * d * d / 4.0;
 
   LiquidStageSizing s;
-  s.tank_length_m = (oxidizer_volume_m3 + fuel_volume_m3 + dome_volume_m3) * (1.0 + c.ullage_fraction) / section_m2;  // Eq. 3.22
+  s.tank_length_m =
+      (oxidizer_volume_m3 + fuel_volume_m3 + dome_volume_m3) * (1.0 + c.ullage_fraction) / section_m2;  // Eq. 3.22
   s.engine_length_m = engine_length_m(in.thrust_vac_per_engine_N, p.engine_relations);
 
   // Each tank takes the share of the stack that its volume takes.
   const double oxidizer_share = oxidizer_volume_m3 / (oxidizer_volume_m3 + fuel_volume_m3);
   const double tank_pressure_Pa = c.tank_pressure_Pa + c.injector_pressure_drop_fraction * in.chamber_pressure_Pa;
-  s.tank_wall_thickness_m = tank_pressure_Pa * c.wall_safety_factor * d / (2.0 * c.tank_allowable_stress_Pa);  // Eq. 3.23
+  s.tank_wall_thickness_m =
+      tank_pressure_Pa * c.wall_safety_factor * d / (2.0 * c.tank_allowable_stress_Pa);  // Eq. 3.23
   // Each tank a cylinder closed by two hemispherical domes (a sphere's area per tank). Re-read for
   // small upper stages (issue 9): one dome pair for the whole stack, as Eq. 3.22's volume term and
   // Eq. 3.24's area might suggest, would make a 1.8 m, 9 t upper stage's modelled mass about 20 %

@@ -42,7 +42,8 @@ std::vector<Step> steps_of(const std::string& path, const std::string& file, int
       const std::string number = part.substr(open + 1, part.size() - open - 2);
       int index = -1;
       const auto [p, ec] = std::from_chars(number.data(), number.data() + number.size(), index);
-      if (ec != std::errc() || p != number.data() + number.size() || index < 0) bad(file, line, path, "the index '" + number + "' is not a count");
+      if (ec != std::errc() || p != number.data() + number.size() || index < 0)
+        bad(file, line, path, "the index '" + number + "' is not a count");
       s.index = index;
       part = part.substr(0, open);
     }
@@ -64,7 +65,8 @@ std::string enum_names(const pb::EnumDescriptor* e) {
 // Stores `v` in the field: the singular field, or the repeated element at `index`, appended when
 // `index` is one past the end. The three Reflection mutators of the field's type name the storage.
 template <typename T>
-void store(pb::Message& m, const pb::FieldDescriptor* f, int index, T v, void (pb::Reflection::*set)(pb::Message*, const pb::FieldDescriptor*, T) const,
+void store(pb::Message& m, const pb::FieldDescriptor* f, int index, T v,
+           void (pb::Reflection::*set)(pb::Message*, const pb::FieldDescriptor*, T) const,
            void (pb::Reflection::*set_repeated)(pb::Message*, const pb::FieldDescriptor*, int, T) const,
            void (pb::Reflection::*add)(pb::Message*, const pb::FieldDescriptor*, T) const) {
   const auto* r = m.GetReflection();
@@ -77,14 +79,15 @@ void store(pb::Message& m, const pb::FieldDescriptor* f, int index, T v, void (p
 }
 
 // Sets a scalar (or repeated scalar at `index`, appending at the end) from its text.
-void set_scalar(pb::Message& m, const pb::FieldDescriptor* f, int index, const std::string& value, const std::string& file, int line,
-                const std::string& path) {
+void set_scalar(pb::Message& m, const pb::FieldDescriptor* f, int index, const std::string& value,
+                const std::string& file, int line, const std::string& path) {
   using R = pb::Reflection;
   // A whole number of the field's type T, its range checked.
   const auto whole_number = [&]<typename T>(std::type_identity<T>) -> T {
     long long v = 0;
     const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (ec != std::errc() || p != value.data() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not an integer");
+    if (ec != std::errc() || p != value.data() + value.size())
+      bad(file, line, path, "wrong type: '" + value + "' is not an integer");
     if (std::is_unsigned_v<T> && v < 0) bad(file, line, path, "must not be negative");
     if (!std::in_range<T>(v)) bad(file, line, path, "out of range");
     return static_cast<T>(v);
@@ -92,30 +95,37 @@ void set_scalar(pb::Message& m, const pb::FieldDescriptor* f, int index, const s
   const auto real_number = [&]() {
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size()) bad(file, line, path, "wrong type: '" + value + "' is not a number");
+    if (value.empty() || end != value.c_str() + value.size())
+      bad(file, line, path, "wrong type: '" + value + "' is not a number");
     return v;
   };
   switch (f->cpp_type()) {
     case pb::FieldDescriptor::CPPTYPE_INT32:
-      return store(m, f, index, whole_number(std::type_identity<std::int32_t>{}), &R::SetInt32, &R::SetRepeatedInt32, &R::AddInt32);
+      return store(m, f, index, whole_number(std::type_identity<std::int32_t>{}), &R::SetInt32, &R::SetRepeatedInt32,
+                   &R::AddInt32);
     case pb::FieldDescriptor::CPPTYPE_INT64:
-      return store(m, f, index, whole_number(std::type_identity<std::int64_t>{}), &R::SetInt64, &R::SetRepeatedInt64, &R::AddInt64);
+      return store(m, f, index, whole_number(std::type_identity<std::int64_t>{}), &R::SetInt64, &R::SetRepeatedInt64,
+                   &R::AddInt64);
     case pb::FieldDescriptor::CPPTYPE_UINT32:
-      return store(m, f, index, whole_number(std::type_identity<std::uint32_t>{}), &R::SetUInt32, &R::SetRepeatedUInt32, &R::AddUInt32);
+      return store(m, f, index, whole_number(std::type_identity<std::uint32_t>{}), &R::SetUInt32, &R::SetRepeatedUInt32,
+                   &R::AddUInt32);
     case pb::FieldDescriptor::CPPTYPE_UINT64:
-      return store(m, f, index, whole_number(std::type_identity<std::uint64_t>{}), &R::SetUInt64, &R::SetRepeatedUInt64, &R::AddUInt64);
+      return store(m, f, index, whole_number(std::type_identity<std::uint64_t>{}), &R::SetUInt64, &R::SetRepeatedUInt64,
+                   &R::AddUInt64);
     case pb::FieldDescriptor::CPPTYPE_DOUBLE:
       return store(m, f, index, real_number(), &R::SetDouble, &R::SetRepeatedDouble, &R::AddDouble);
     case pb::FieldDescriptor::CPPTYPE_FLOAT:
       return store(m, f, index, static_cast<float>(real_number()), &R::SetFloat, &R::SetRepeatedFloat, &R::AddFloat);
     case pb::FieldDescriptor::CPPTYPE_BOOL:
-      if (value != "true" && value != "false") bad(file, line, path, "wrong type: '" + value + "' is not true or false");
+      if (value != "true" && value != "false")
+        bad(file, line, path, "wrong type: '" + value + "' is not true or false");
       return store(m, f, index, value == "true", &R::SetBool, &R::SetRepeatedBool, &R::AddBool);
     case pb::FieldDescriptor::CPPTYPE_STRING:
       return store(m, f, index, value, &R::SetString, &R::SetRepeatedString, &R::AddString);
     case pb::FieldDescriptor::CPPTYPE_ENUM: {
       const auto* v = f->enum_type()->FindValueByName(value);
-      if (!v || v->name().ends_with("_UNSET")) bad(file, line, path, "wrong value: '" + value + "' is not one of " + enum_names(f->enum_type()));
+      if (!v || v->name().ends_with("_UNSET"))
+        bad(file, line, path, "wrong value: '" + value + "' is not one of " + enum_names(f->enum_type()));
       return store(m, f, index, v, &R::SetEnum, &R::SetRepeatedEnum, &R::AddEnum);
     }
     case pb::FieldDescriptor::CPPTYPE_MESSAGE: break;
@@ -123,11 +133,13 @@ void set_scalar(pb::Message& m, const pb::FieldDescriptor* f, int index, const s
 }
 
 // A message field from its text format; a design parameter (srlv.config.Parameter) from a bare number too.
-void set_message(pb::Message& target, const std::string& value, const std::string& file, int line, const std::string& path) {
+void set_message(pb::Message& target, const std::string& value, const std::string& file, int line,
+                 const std::string& path) {
   target.Clear();
   char* end = nullptr;
   const double number = std::strtod(value.c_str(), &end);
-  if (target.GetDescriptor() == config::Parameter::descriptor() && !value.empty() && end == value.c_str() + value.size()) {
+  if (target.GetDescriptor() == config::Parameter::descriptor() && !value.empty() &&
+      end == value.c_str() + value.size()) {
     static_cast<config::Parameter&>(target).set_value(number);
     return;
   }
@@ -140,7 +152,8 @@ void set_message(pb::Message& target, const std::string& value, const std::strin
   pb::TextFormat::Parser parser;
   parser.RecordErrorsTo(&errors);
   if (!parser.ParseFromString(value, &target))
-    bad(file, line, path, "wrong value for a " + target.GetDescriptor()->name() + " (its text format): " + errors.first);
+    bad(file, line, path,
+        "wrong value for a " + target.GetDescriptor()->name() + " (its text format): " + errors.first);
 }
 
 bool is_mode(const std::string& path) { return path == "reuse.mode"; }
@@ -175,7 +188,8 @@ std::string override_path(const config::FieldPath& path) {
 
 // The line of the field at `path` inside the message at `tree` (of type `d`), or of its closest
 // enclosing field that the text sets; `fallback` when none is.
-int line_in(const pb::TextFormat::ParseInfoTree* tree, const pb::Descriptor* d, const config::FieldPath& path, int fallback) {
+int line_in(const pb::TextFormat::ParseInfoTree* tree, const pb::Descriptor* d, const config::FieldPath& path,
+            int fallback) {
   int line = fallback;
   for (const auto& step : path) {
     const auto* f = tree && d ? d->FindFieldByName(std::string(step.field)) : nullptr;
@@ -199,7 +213,8 @@ bool valid_name(const std::string& name) {
 
 }  // namespace
 
-void apply_override(config::Config& config, const std::string& path, const std::string& value, bool remove, const std::string& file, int line) {
+void apply_override(config::Config& config, const std::string& path, const std::string& value, bool remove,
+                    const std::string& file, int line) {
   const auto steps = steps_of(path, file, line);
   pb::Message* m = &config;
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -209,19 +224,25 @@ void apply_override(config::Config& config, const std::string& path, const std::
     const auto* f = d->FindFieldByName(s.name);
     if (!f) bad(file, line, path, "unknown field '" + s.name + "' in " + d->name());
     const auto* r = m->GetReflection();
-    if (f->is_repeated() && s.index < 0) bad(file, line, path, "'" + s.name + "' is repeated: name an element, " + s.name + "[N]");
+    if (f->is_repeated() && s.index < 0)
+      bad(file, line, path, "'" + s.name + "' is repeated: name an element, " + s.name + "[N]");
     if (!f->is_repeated() && s.index >= 0) bad(file, line, path, "'" + s.name + "' is not repeated: no index");
     const int size = f->is_repeated() ? r->FieldSize(*m, f) : 0;
     if (f->is_repeated() && s.index > size)
-      bad(file, line, path, "index " + std::to_string(s.index) + " of '" + s.name + "' (it has " + std::to_string(size) + "; the next appends)");
+      bad(file, line, path,
+          "index " + std::to_string(s.index) + " of '" + s.name + "' (it has " + std::to_string(size) +
+              "; the next appends)");
     if (last && remove) {
-      if (!f->is_repeated() || s.index >= size) bad(file, line, path, "remove: needs an existing element of a repeated field");
+      if (!f->is_repeated() || s.index >= size)
+        bad(file, line, path, "remove: needs an existing element of a repeated field");
       for (int i = s.index; i + 1 < size; ++i) r->SwapElements(m, f, i, i + 1);
       r->RemoveLast(m, f);
       return;
     }
     if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
-      pb::Message* next = f->is_repeated() ? (s.index == size ? r->AddMessage(m, f) : r->MutableRepeatedMessage(m, f, s.index)) : r->MutableMessage(m, f);
+      pb::Message* next = f->is_repeated()
+                              ? (s.index == size ? r->AddMessage(m, f) : r->MutableRepeatedMessage(m, f, s.index))
+                              : r->MutableMessage(m, f);
       if (last) return set_message(*next, value, file, line, path);
       m = next;
       continue;
@@ -231,7 +252,8 @@ void apply_override(config::Config& config, const std::string& path, const std::
   }
 }
 
-std::optional<ConfigNumber> number_at(const config::Config& config, const std::string& path, const std::string& file, int line) {
+std::optional<ConfigNumber> number_at(const config::Config& config, const std::string& path, const std::string& file,
+                                      int line) {
   const auto steps = steps_of(path, file, line);
   const pb::Message* m = &config;
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -240,7 +262,9 @@ std::optional<ConfigNumber> number_at(const config::Config& config, const std::s
     const auto* f = d->FindFieldByName(s.name);
     if (!f) bad(file, line, path, "unknown field '" + s.name + "' in " + d->name());
     const auto* r = m->GetReflection();
-    if (f->is_repeated() != (s.index >= 0)) bad(file, line, path, "'" + s.name + (f->is_repeated() ? "' is repeated: name an element" : "' is not repeated: no index"));
+    if (f->is_repeated() != (s.index >= 0))
+      bad(file, line, path,
+          "'" + s.name + (f->is_repeated() ? "' is repeated: name an element" : "' is not repeated: no index"));
     if (f->is_repeated() && s.index >= r->FieldSize(*m, f)) return std::nullopt;
     if (!f->is_repeated() && !r->HasField(*m, f)) return std::nullopt;
     if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
@@ -257,12 +281,18 @@ std::optional<ConfigNumber> number_at(const config::Config& config, const std::s
     const int i = s.index;
     const bool rep = f->is_repeated();
     switch (f->cpp_type()) {
-      case pb::FieldDescriptor::CPPTYPE_DOUBLE: return ConfigNumber{rep ? r->GetRepeatedDouble(*m, f, i) : r->GetDouble(*m, f), false};
-      case pb::FieldDescriptor::CPPTYPE_FLOAT: return ConfigNumber{rep ? r->GetRepeatedFloat(*m, f, i) : r->GetFloat(*m, f), false};
-      case pb::FieldDescriptor::CPPTYPE_INT32: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedInt32(*m, f, i) : r->GetInt32(*m, f)), true};
-      case pb::FieldDescriptor::CPPTYPE_INT64: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedInt64(*m, f, i) : r->GetInt64(*m, f)), true};
-      case pb::FieldDescriptor::CPPTYPE_UINT32: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedUInt32(*m, f, i) : r->GetUInt32(*m, f)), true};
-      case pb::FieldDescriptor::CPPTYPE_UINT64: return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedUInt64(*m, f, i) : r->GetUInt64(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+        return ConfigNumber{rep ? r->GetRepeatedDouble(*m, f, i) : r->GetDouble(*m, f), false};
+      case pb::FieldDescriptor::CPPTYPE_FLOAT:
+        return ConfigNumber{rep ? r->GetRepeatedFloat(*m, f, i) : r->GetFloat(*m, f), false};
+      case pb::FieldDescriptor::CPPTYPE_INT32:
+        return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedInt32(*m, f, i) : r->GetInt32(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_INT64:
+        return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedInt64(*m, f, i) : r->GetInt64(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_UINT32:
+        return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedUInt32(*m, f, i) : r->GetUInt32(*m, f)), true};
+      case pb::FieldDescriptor::CPPTYPE_UINT64:
+        return ConfigNumber{static_cast<double>(rep ? r->GetRepeatedUInt64(*m, f, i) : r->GetUInt64(*m, f)), true};
       default: bad(file, line, path, "is not a number");
     }
   }
@@ -276,26 +306,33 @@ bool is_integer_field(const std::string& path, const std::string& file, int line
     const auto* f = d->FindFieldByName(steps[k].name);
     if (!f) bad(file, line, path, "unknown field '" + steps[k].name + "' in " + d->name());
     if (f->cpp_type() != pb::FieldDescriptor::CPPTYPE_MESSAGE) {
-      if (k + 1 != steps.size()) bad(file, line, path, "'" + steps[k].name + "' is a value, not a message: nothing inside it");
+      if (k + 1 != steps.size())
+        bad(file, line, path, "'" + steps[k].name + "' is a value, not a message: nothing inside it");
       switch (f->cpp_type()) {
-        case pb::FieldDescriptor::CPPTYPE_INT32: case pb::FieldDescriptor::CPPTYPE_INT64:
-        case pb::FieldDescriptor::CPPTYPE_UINT32: case pb::FieldDescriptor::CPPTYPE_UINT64: return true;
-        case pb::FieldDescriptor::CPPTYPE_DOUBLE: case pb::FieldDescriptor::CPPTYPE_FLOAT: return false;
+        case pb::FieldDescriptor::CPPTYPE_INT32:
+        case pb::FieldDescriptor::CPPTYPE_INT64:
+        case pb::FieldDescriptor::CPPTYPE_UINT32:
+        case pb::FieldDescriptor::CPPTYPE_UINT64: return true;
+        case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+        case pb::FieldDescriptor::CPPTYPE_FLOAT: return false;
         default: bad(file, line, path, "is not a number");
       }
     }
     d = f->message_type();
-    if (k + 1 == steps.size() && d != config::Parameter::descriptor()) bad(file, line, path, "is a message, not a number");
+    if (k + 1 == steps.size() && d != config::Parameter::descriptor())
+      bad(file, line, path, "is a message, not a number");
   }
   return false;
 }
 
 void set_number(config::Config& config, const std::string& path, double value, const std::string& file, int line) {
-  const std::string text = is_integer_field(path, file, line) ? fmt::format("{}", std::llround(value)) : fmt::format("{:.17g}", value);
+  const std::string text =
+      is_integer_field(path, file, line) ? fmt::format("{}", std::llround(value)) : fmt::format("{:.17g}", value);
   apply_override(config, path, text, false, file, line);
 }
 
-StudyPlan plan_study(std::string_view study_text, const std::string& study_file, const std::function<std::string(const std::string&)>& read_base) {
+StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
+                     const std::function<std::string(const std::string&)>& read_base) {
   Study study;
   pb::TextFormat::ParseInfoTree tree;
   {
@@ -325,17 +362,20 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
     base = config::Document::from_config(study.base_config(), study_file);
     if (const auto out = config::first_out_of_range(base->config())) {
       const auto* field = sd->FindFieldByName("base_config");
-      bad(study_file, line_in(tree.GetTreeForNested(field, -1), config::Config::descriptor(), out->path, line_of(&tree, field, -1)),
+      bad(study_file,
+          line_in(tree.GetTreeForNested(field, -1), config::Config::descriptor(), out->path, line_of(&tree, field, -1)),
           "base_config." + override_path(out->path), out->message);
     }
   }
   if (study.has_generations()) {
-    if (study.generations() < 1) bad(study_file, line_of(&tree, sd->FindFieldByName("generations"), -1), "generations", "must be at least 1");
+    if (study.generations() < 1)
+      bad(study_file, line_of(&tree, sd->FindFieldByName("generations"), -1), "generations", "must be at least 1");
     plan.generations = study.generations();
   }
   if (study.has_parallel_campaigns()) {
     if (study.parallel_campaigns() < 1)
-      bad(study_file, line_of(&tree, sd->FindFieldByName("parallel_campaigns"), -1), "parallel_campaigns", "must be at least 1");
+      bad(study_file, line_of(&tree, sd->FindFieldByName("parallel_campaigns"), -1), "parallel_campaigns",
+          "must be at least 1");
     plan.parallel_campaigns = study.parallel_campaigns();
   }
 
@@ -345,7 +385,9 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
   *common.mutable_set() = study.set();
   const std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*> common_piece{&common, &tree};
   // One variant from a list of (variant, its parse tree) pieces: the matrix's levels or one named variant.
-  const auto build = [&](std::string name, const std::vector<std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*>>& pieces, int line) {
+  const auto build = [&](std::string name,
+                         const std::vector<std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*>>& pieces,
+                         int line) {
     PlannedVariant v;
     v.name = std::move(name);
     v.line = line;
@@ -364,25 +406,29 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
           apply_override(v.config, o.path(), o.value(), o.remove(), study_file, at);
           // The range table of a config file (common/config/src/ranges.cpp) holds for a variant too:
           // the base is in range, so a field out of it now is this override's doing.
-          if (const auto out = config::first_out_of_range(v.config)) bad(study_file, at, override_path(out->path), out->message);
+          if (const auto out = config::first_out_of_range(v.config))
+            bad(study_file, at, override_path(out->path), out->message);
           v.overrides.emplace_back(o.path(), o.remove() ? std::string("(removed)") : o.value());
         }
     return v;
   };
   std::set<std::string> names;
   const auto add = [&](PlannedVariant v) {
-    if (!valid_name(v.name)) bad(study_file, v.line, "name", "'" + v.name + "' cannot name a results folder (letters, digits, '-', '_', '.')");
+    if (!valid_name(v.name))
+      bad(study_file, v.line, "name", "'" + v.name + "' cannot name a results folder (letters, digits, '-', '_', '.')");
     if (!names.insert(v.name).second) bad(study_file, v.line, "name", "two variants are named '" + v.name + "'");
     plan.variants.push_back(std::move(v));
   };
   const auto* variant_field = sd->FindFieldByName("variant");
   for (int k = 0; k < study.variant_size(); ++k)
-    add(build(study.variant(k).name(), {{&study.variant(k), tree.GetTreeForNested(variant_field, k)}}, line_of(&tree, variant_field, k)));
+    add(build(study.variant(k).name(), {{&study.variant(k), tree.GetTreeForNested(variant_field, k)}},
+              line_of(&tree, variant_field, k)));
   if (study.axis_size() > 0) {
     const auto* axis_field = sd->FindFieldByName("axis");
     const auto* level_field = Axis::descriptor()->FindFieldByName("level");
     for (int a = 0; a < study.axis_size(); ++a)
-      if (study.axis(a).level_size() == 0) bad(study_file, line_of(&tree, axis_field, a), "axis", "an axis has at least one level");
+      if (study.axis(a).level_size() == 0)
+        bad(study_file, line_of(&tree, axis_field, a), "axis", "an axis has at least one level");
     std::vector<int> at(static_cast<std::size_t>(study.axis_size()), 0);
     for (;;) {
       std::vector<std::pair<const Variant*, const pb::TextFormat::ParseInfoTree*>> pieces;

@@ -7,7 +7,8 @@
 namespace srlv::study {
 namespace {
 
-Vehicle built(const VehicleDesign& design, const PropellantCatalog& propellants, const VehicleModelConstants& constants, const char* what) {
+Vehicle built(const VehicleDesign& design, const PropellantCatalog& propellants, const VehicleModelConstants& constants,
+              const char* what) {
   auto v = build_vehicle(design, propellants, constants);
   if (!v.feasible()) throw InputError(std::string(what) + " cannot be built: " + v.reason());
   return std::move(v.value());
@@ -15,7 +16,9 @@ Vehicle built(const VehicleDesign& design, const PropellantCatalog& propellants,
 
 const VehicleDesign& reusable(const VehicleDesign& design) {
   if (design.reuse.mode == ReuseMode::expendable)
-    throw InputError("the design is expendable: a sweep compares a reusable design (reuse.mode RTLS or DRL) with its expendable twin");
+    throw InputError(
+        "the design is expendable: a sweep compares a reusable design (reuse.mode RTLS or DRL) with its expendable "
+        "twin");
   return design;
 }
 
@@ -29,25 +32,48 @@ std::vector<double> range(double lo, double hi, double step) {
 
 // Sets the swept parameter `path` of the cost parameters to `v`.
 void set_swept(CostParameters& p, const std::string& path, double v) {
-  if (path == "cost.first_stage_reuses") p.first_stage_reuses = static_cast<int>(std::lround(v));
-  else if (path == "cost.launches_per_year") p.launches_per_year = v;
-  else if (path == "cost.learning_factor") p.learning_factor = v;
-  else if (path == "cost.recovery_fraction") p.recovery_fraction = v;
-  else if (path == "cost.refurbishment_fraction") p.refurbishment_fraction = v;
-  else throw InputError("no swept cost parameter is named " + path);
+  if (path == "cost.first_stage_reuses")
+    p.first_stage_reuses = static_cast<int>(std::lround(v));
+  else if (path == "cost.launches_per_year")
+    p.launches_per_year = v;
+  else if (path == "cost.learning_factor")
+    p.learning_factor = v;
+  else if (path == "cost.recovery_fraction")
+    p.recovery_fraction = v;
+  else if (path == "cost.refurbishment_fraction")
+    p.refurbishment_fraction = v;
+  else
+    throw InputError("no swept cost parameter is named " + path);
 }
 
 }  // namespace
 
 const std::vector<SweptParameter>& swept_parameters() {
-  static const std::vector<SweptParameter> parameters{
-      {.path = "cost.first_stage_reuses", .axis_label = "flights of each first stage", .values = range(1, 20, 1), .per_programme = true, .expendable_depends = false},
-      {.path = "cost.launches_per_year", .axis_label = "launches per year", .values = range(1, 50, 1), .per_programme = true, .expendable_depends = true},
-      {.path = "cost.learning_factor", .axis_label = "learning factor", .values = range(0.75, 0.95, 0.01), .per_programme = false, .expendable_depends = true},
-      {.path = "cost.recovery_fraction", .axis_label = "recovery [fraction of operations]", .values = range(0, 0.5, 0.025), .per_programme = false,
-       .expendable_depends = false},
-      {.path = "cost.refurbishment_fraction", .axis_label = "refurbishment [fraction of manufacturing]", .values = range(0, 0.5, 0.025),
-       .per_programme = false, .expendable_depends = false}};
+  static const std::vector<SweptParameter> parameters{{.path = "cost.first_stage_reuses",
+                                                       .axis_label = "flights of each first stage",
+                                                       .values = range(1, 20, 1),
+                                                       .per_programme = true,
+                                                       .expendable_depends = false},
+                                                      {.path = "cost.launches_per_year",
+                                                       .axis_label = "launches per year",
+                                                       .values = range(1, 50, 1),
+                                                       .per_programme = true,
+                                                       .expendable_depends = true},
+                                                      {.path = "cost.learning_factor",
+                                                       .axis_label = "learning factor",
+                                                       .values = range(0.75, 0.95, 0.01),
+                                                       .per_programme = false,
+                                                       .expendable_depends = true},
+                                                      {.path = "cost.recovery_fraction",
+                                                       .axis_label = "recovery [fraction of operations]",
+                                                       .values = range(0, 0.5, 0.025),
+                                                       .per_programme = false,
+                                                       .expendable_depends = false},
+                                                      {.path = "cost.refurbishment_fraction",
+                                                       .axis_label = "refurbishment [fraction of manufacturing]",
+                                                       .values = range(0, 0.5, 0.025),
+                                                       .per_programme = false,
+                                                       .expendable_depends = false}};
   return parameters;
 }
 
@@ -57,13 +83,16 @@ const SweptParameter* find_swept_parameter(const std::string& path) {
   return nullptr;
 }
 
-Repricer::Repricer(const VehicleDesign& design, const PropellantCatalog& propellants, const VehicleModelConstants& constants)
+Repricer::Repricer(const VehicleDesign& design, const PropellantCatalog& propellants,
+                   const VehicleModelConstants& constants)
     : propellants_(propellants),
       cers_(CerTable::builtin()),
       vehicle_(built(reusable(design), propellants, constants, "the design")),
       twin_(built(expendable_twin(design), propellants, constants, "the expendable twin")) {}
 
-CostBreakdown Repricer::price(const CostParameters& parameters) const { return price_vehicle(vehicle_, parameters, cers_, propellants_); }
+CostBreakdown Repricer::price(const CostParameters& parameters) const {
+  return price_vehicle(vehicle_, parameters, cers_, propellants_);
+}
 
 CostBreakdown Repricer::twin_price(const CostParameters& parameters) const {
   auto p = parameters;

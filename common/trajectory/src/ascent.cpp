@@ -22,7 +22,8 @@ std::vector<double> pitch_fractions(std::size_t stage, std::size_t count) {
   if (stage == 0 && count == 5) return {0.0, 0.05, 0.20, 0.60, 1.0};  // section 4.1
   if (count == 3) return {0.0, 0.5, 1.0};
   std::vector<double> f;
-  for (std::size_t i = 0; i < count; ++i) f.push_back(count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1));
+  for (std::size_t i = 0; i < count; ++i)
+    f.push_back(count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1));
   return f;
 }
 
@@ -93,8 +94,10 @@ std::optional<Ending> set_launch_azimuth(const EarthModel& earth, const Mission&
   if (mission.launch_azimuth_rad) {
     out.launch_azimuth_rad = *mission.launch_azimuth_rad;
   } else if (mission.target_inclination_rad) {
-    const double orbital_speed = std::sqrt(earth.gravitational_parameter / (earth.radius_m + mission.target_altitude_m));
-    out.launch_azimuth_rad = launch_azimuth_rad(earth, mission.latitude_rad, *mission.target_inclination_rad, orbital_speed);
+    const double orbital_speed =
+        std::sqrt(earth.gravitational_parameter / (earth.radius_m + mission.target_altitude_m));
+    out.launch_azimuth_rad =
+        launch_azimuth_rad(earth, mission.latitude_rad, *mission.target_inclination_rad, orbital_speed);
     if (!std::isfinite(out.launch_azimuth_rad))
       return Ending{FlightOutcome::orbit_not_reached,
                     "the target inclination cannot be reached directly from the launch latitude"};
@@ -304,7 +307,8 @@ AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, 
 OrbitAssessment assess_orbit(const Mission& mission, double final_altitude_m, const OrbitalElements& orbit) {
   const double target_m = mission.target_altitude_m;
   const auto altitude = [&](OrbitRequirement r, double altitude_m) {
-    return OrbitRequirementCheck{r, altitude_m, std::abs(altitude_m - target_m) / target_m - mission.altitude_tolerance};
+    return OrbitRequirementCheck{r, altitude_m,
+                                 std::abs(altitude_m - target_m) / target_m - mission.altitude_tolerance};
   };
   OrbitAssessment a;
   const auto add = [&](OrbitRequirementCheck c) { a.checks[a.count++] = c; };
@@ -313,7 +317,8 @@ OrbitAssessment assess_orbit(const Mission& mission, double final_altitude_m, co
     add(altitude(OrbitRequirement::final_altitude, final_altitude_m));
     add({OrbitRequirement::eccentricity, orbit.eccentricity, orbit.eccentricity - mission.max_eccentricity});
   } else if (!(orbit.eccentricity < 1)) {
-    add({OrbitRequirement::escape, orbit.eccentricity, 2 + (std::isfinite(orbit.eccentricity) ? orbit.eccentricity : 1e6)});
+    add({OrbitRequirement::escape, orbit.eccentricity,
+         2 + (std::isfinite(orbit.eccentricity) ? orbit.eccentricity : 1e6)});
   } else {
     // An orbit: both apsides at the target altitude within the tolerance (so the periapsis is
     // above the atmosphere whenever the target is).
@@ -346,13 +351,14 @@ OrbitCheck check_orbit(const Mission& mission, double final_altitude_m, const Or
   const auto words = [&](const OrbitRequirementCheck& c) -> std::string {
     switch (c.requirement) {
       case OrbitRequirement::final_altitude: return altitude_miss("final altitude", c.value);
-      case OrbitRequirement::eccentricity: return fmt::format("eccentricity {:.4f} above {:.4f}", c.value, mission.max_eccentricity);
+      case OrbitRequirement::eccentricity:
+        return fmt::format("eccentricity {:.4f} above {:.4f}", c.value, mission.max_eccentricity);
       case OrbitRequirement::escape: return fmt::format("escape trajectory (eccentricity {:.3f})", c.value);
       case OrbitRequirement::periapsis: return altitude_miss("periapsis", c.value);
       case OrbitRequirement::apoapsis: return altitude_miss("apoapsis", c.value);
       case OrbitRequirement::inclination:
-        return fmt::format("inclination {:.2f} deg, target {:.2f} +- {:.2f} deg", rad_to_deg(c.value), rad_to_deg(*mission.target_inclination_rad),
-                           rad_to_deg(mission.inclination_tolerance_rad));
+        return fmt::format("inclination {:.2f} deg, target {:.2f} +- {:.2f} deg", rad_to_deg(c.value),
+                           rad_to_deg(*mission.target_inclination_rad), rad_to_deg(mission.inclination_tolerance_rad));
     }
     return "";
   };

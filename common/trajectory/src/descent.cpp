@@ -59,14 +59,18 @@ struct Progress {
   StateAt s;
   Leg leg = Leg::boostback;
   FlightRecord record;
-  DescentResult out;              // the re-entry burn's fields, and the end once known
-  bool dry = false;               // a burn ran out of propellant
-  double dry_altitude_m = 0;      // where, above the landing target
+  DescentResult out;          // the re-entry burn's fields, and the end once known
+  bool dry = false;           // a burn ran out of propellant
+  double dry_altitude_m = 0;  // where, above the landing target
 };
 
-double altitude_m(const ReturnContext& rc, const StateAt& s) { return s.r_m.norm() - rc.ctx.earth.radius_m - rc.target_altitude_m; }
+double altitude_m(const ReturnContext& rc, const StateAt& s) {
+  return s.r_m.norm() - rc.ctx.earth.radius_m - rc.target_altitude_m;
+}
 
-Vec3 relative_velocity_mps(const ReturnContext& rc, const StateAt& s) { return s.v_mps - earth_rotation_velocity_mps(rc.ctx.earth, s.r_m); }
+Vec3 relative_velocity_mps(const ReturnContext& rc, const StateAt& s) {
+  return s.v_mps - earth_rotation_velocity_mps(rc.ctx.earth, s.r_m);
+}
 
 double relative_speed_mps(const ReturnContext& rc, const StateAt& s) { return relative_velocity_mps(rc, s).norm(); }
 
@@ -106,7 +110,9 @@ PhaseStop run(const ReturnContext& rc, Progress& p, const Phase& phase) {
   if (stop.reason == StopReason::failure || stop.reason == StopReason::non_finite)
     finish(p, ReturnEnd::not_flown, phase.name + ": " + stop.message);
   else if (stop.reason == StopReason::violation)
-    finish(p, ReturnEnd::not_flown, phase.name + ": stopped at the first path-constraint violation (" + p.record.violations.back().constraint + ")");
+    finish(p, ReturnEnd::not_flown,
+           phase.name + ": stopped at the first path-constraint violation (" + p.record.violations.back().constraint +
+               ")");
   else if (stop.reason == StopReason::end_time && !std::isfinite(phase.end_time_s))
     finish(p, ReturnEnd::not_flown, phase.name + ": the stage did not come down within a day");
   return stop;
@@ -114,12 +120,15 @@ PhaseStop run(const ReturnContext& rc, Progress& p, const Phase& phase) {
 
 void reached_ground(const ReturnContext& rc, Progress& p) {
   if (p.dry)
-    finish(p, ReturnEnd::ran_dry,
-           fmt::format("a burn ran out of propellant {:.0f} m above the landing altitude; the stage hit the ground at {:.1f} m/s",
-                       p.dry_altitude_m, relative_speed_mps(rc, p.s)));
+    finish(
+        p, ReturnEnd::ran_dry,
+        fmt::format(
+            "a burn ran out of propellant {:.0f} m above the landing altitude; the stage hit the ground at {:.1f} m/s",
+            p.dry_altitude_m, relative_speed_mps(rc, p.s)));
   else
-    finish(p, ReturnEnd::ground_before_landing_burn,
-           fmt::format("the stage reached the ground at {:.1f} m/s before its landing burn", relative_speed_mps(rc, p.s)));
+    finish(
+        p, ReturnEnd::ground_before_landing_burn,
+        fmt::format("the stage reached the ground at {:.1f} m/s before its landing burn", relative_speed_mps(rc, p.s)));
 }
 
 void ran_dry(const ReturnContext& rc, Progress& p) {
@@ -175,7 +184,8 @@ bool fly_to(const ReturnContext& rc, Progress& p, double landing_start_altitude_
         p.leg = Leg::coast;
         if (plan.mode != ReuseMode::drl || plan.velocity_reduction_time_s <= 0 || p.dry) break;
         // Retrograde, against the relative velocity (burn's attitude).
-        timed_burn(rc, p, burn(rc, "descent_velocity_reduction", plan.boostback_engines), plan.velocity_reduction_time_s);
+        timed_burn(rc, p, burn(rc, "descent_velocity_reduction", plan.boostback_engines),
+                   plan.velocity_reduction_time_s);
         break;
       }
       case Leg::coast: {
@@ -206,7 +216,8 @@ bool fly_to(const ReturnContext& rc, Progress& p, double landing_start_altitude_
           end_reentry_burn(rc, p);
           break;
         }
-        if (stop.reason == StopReason::descending_altitude && stop.altitude_index == 1) return true;  // the landing burn takes over
+        if (stop.reason == StopReason::descending_altitude && stop.altitude_index == 1)
+          return true;  // the landing burn takes over
         end_reentry_burn(rc, p);
         p.leg = Leg::fall;
         after_burn(rc, p, stop);
@@ -214,7 +225,8 @@ bool fly_to(const ReturnContext& rc, Progress& p, double landing_start_altitude_
           finish(p, ReturnEnd::reentry_burn_stopped,
                  fmt::format("the re-entry burn stopped the fall at {:.2f} km, above its end at {:.2f} km, "
                              "with {:.0f} m/s of relative speed left: infeasible (the stage would climb)",
-                             p.out.reentry_end_altitude_m / 1e3, plan.reentry_end_altitude_m / 1e3, p.out.reentry_end_speed_mps));
+                             p.out.reentry_end_altitude_m / 1e3, plan.reentry_end_altitude_m / 1e3,
+                             p.out.reentry_end_speed_mps));
         break;
       }
       case Leg::fall: {
@@ -245,10 +257,14 @@ void land(const ReturnContext& rc, Progress& p) {
   if (p.leg == Leg::done) return;
   switch (stop.reason) {
     case StopReason::vertical_speed_zero:
-      finish(p, ReturnEnd::stopped, fmt::format("the landing burn stopped the stage {:.2f} m above the landing altitude", altitude_m(rc, p.s)));
+      finish(
+          p, ReturnEnd::stopped,
+          fmt::format("the landing burn stopped the stage {:.2f} m above the landing altitude", altitude_m(rc, p.s)));
       break;
     case StopReason::ground:
-      finish(p, ReturnEnd::touchdown, fmt::format("the stage reached the ground at {:.2f} m/s with its landing burn on", relative_speed_mps(rc, p.s)));
+      finish(p, ReturnEnd::touchdown,
+             fmt::format("the stage reached the ground at {:.2f} m/s with its landing burn on",
+                         relative_speed_mps(rc, p.s)));
       break;
     case StopReason::propellant:
       ran_dry(rc, p);
@@ -266,10 +282,12 @@ DescentResult result_of(const ReturnContext& rc, const Progress& p) {
   out.flown = out.end != ReturnEnd::not_flown;
   out.landing_altitude_m = geo.altitude_m - rc.target_altitude_m;
   out.landing_speed_mps = relative_speed_mps(rc, p.s);
-  out.landing_downrange_m = great_circle_distance_m(earth, rc.mission.latitude_rad, 0.0, geo.latitude_rad, geo.longitude_rad);
+  out.landing_downrange_m =
+      great_circle_distance_m(earth, rc.mission.latitude_rad, 0.0, geo.latitude_rad, geo.longitude_rad);
   out.landing_distance_m = rc.plan.mode == ReuseMode::rtls ? out.landing_downrange_m
-                           : rc.plan.landing_downrange_m   ? std::abs(out.landing_downrange_m - *rc.plan.landing_downrange_m)
-                                                           : std::numeric_limits<double>::quiet_NaN();
+                           : rc.plan.landing_downrange_m
+                               ? std::abs(out.landing_downrange_m - *rc.plan.landing_downrange_m)
+                               : std::numeric_limits<double>::quiet_NaN();
   out.propellant_left_kg = std::max(0.0, p.s.mass_kg - rc.dry_kg);
   out.max_dynamic_pressure_Pa = p.record.max_dynamic_pressure_Pa;
   out.max_axial_acceleration_g = p.record.max_axial_acceleration_g;
@@ -277,7 +295,8 @@ DescentResult result_of(const ReturnContext& rc, const Progress& p) {
   out.rhs_evaluations = p.record.rhs_evaluations;
   const auto& req = rc.requirements;
   const bool on_target = std::isnan(out.landing_distance_m) || out.landing_distance_m <= req.max_distance_m;
-  out.landed = out.flown && std::abs(out.landing_altitude_m) <= req.max_altitude_error_m && out.landing_speed_mps <= req.max_speed_mps && on_target;
+  out.landed = out.flown && std::abs(out.landing_altitude_m) <= req.max_altitude_error_m &&
+               out.landing_speed_mps <= req.max_speed_mps && on_target;
   return out;
 }
 
@@ -290,8 +309,8 @@ Progress start(const StateAt& separation, std::vector<PhaseHistory>* history) {
 
 // A return whose landing burn starts at `landing_start_m`, flown through the stops `via` first (the
 // solver's scan altitudes, so that a re-flight repeats its trial step for step).
-DescentResult fly(const ReturnContext& rc, const StateAt& separation, const std::vector<double>& via, double landing_start_m,
-                  std::vector<PhaseHistory>* history) {
+DescentResult fly(const ReturnContext& rc, const StateAt& separation, const std::vector<double>& via,
+                  double landing_start_m, std::vector<PhaseHistory>* history) {
   Progress p = start(separation, history);
   bool reached = true;
   for (const double h : via)
@@ -321,7 +340,8 @@ double miss_of(const ReturnContext& rc, const Progress& p) {
     default: {
       const auto c = flight_conditions(landing_burn(rc), rc.ctx, p.s.t_s, p.s.r_m, p.s.v_mps, p.s.mass_kg);
       const double g = gravity_mps2(rc.ctx.earth, p.s.r_m).norm();
-      constexpr double kLeastDeceleration_mps2 = 0.1;  // a burn that cannot hold the stage up: the height lacked is just large
+      constexpr double kLeastDeceleration_mps2 =
+          0.1;  // a burn that cannot hold the stage up: the height lacked is just large
       const double deceleration = std::max(c.thrust_N / p.s.mass_kg - g, kLeastDeceleration_mps2);
       const double v = relative_speed_mps(rc, p.s);
       return -v * v / (2 * deceleration);
@@ -338,7 +358,8 @@ struct Trial {
 
 // How far a return is from the landing requirements (REQ-TR-004, -005), in multiples of them.
 double landing_error(const ReturnContext& rc, const DescentResult& d) {
-  return std::abs(d.landing_altitude_m) / rc.requirements.max_altitude_error_m + d.landing_speed_mps / rc.requirements.max_speed_mps;
+  return std::abs(d.landing_altitude_m) / rc.requirements.max_altitude_error_m +
+         d.landing_speed_mps / rc.requirements.max_speed_mps;
 }
 
 // Scan points over [min, max] (4 intervals), and the solver's stops: a trial within half the
@@ -349,7 +370,8 @@ constexpr double kSolvedFraction = 0.5;
 constexpr double kNarrowestBracket_m = 1e-3;
 constexpr int kMaxIterations = 40;
 
-DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separation, std::vector<PhaseHistory>* history) {
+DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separation,
+                                 std::vector<PhaseHistory>* history) {
   const ReturnPlan& plan = rc.plan;
   const double lo_m = plan.landing_burn_start_min_m, hi_m = plan.landing_burn_start_max_m;
   std::vector<double> scan(kScanPoints);
@@ -365,7 +387,8 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
   };
   const auto solved = [&] {
     const auto& req = rc.requirements;
-    return best && best->d.landed && std::abs(best->d.landing_altitude_m) <= kSolvedFraction * req.max_altitude_error_m &&
+    return best && best->d.landed &&
+           std::abs(best->d.landing_altitude_m) <= kSolvedFraction * req.max_altitude_error_m &&
            best->d.landing_speed_mps <= kSolvedFraction * req.max_speed_mps;
   };
   const auto finished = [&](const Trial& t) {
@@ -378,8 +401,9 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
     d.rhs_evaluations = rhs;
     d.landing_burn_trials = trials;
     if (d.flown && !d.landed && d.landing_burn_flown)
-      d.reason += fmt::format(" (no landing-burn start in [{:.3f}, {:.3f}] km lands the stage within the requirements: the nearest miss)",
-                              lo_m / 1e3, hi_m / 1e3);
+      d.reason += fmt::format(
+          " (no landing-burn start in [{:.3f}, {:.3f}] km lands the stage within the requirements: the nearest miss)",
+          lo_m / 1e3, hi_m / 1e3);
     return d;
   };
 
@@ -450,8 +474,9 @@ DescentResult solve_landing_burn(const ReturnContext& rc, const StateAt& separat
 
 }  // namespace
 
-DescentResult simulate_return_in(const Vehicle& vehicle, const Mission& mission, const AscentResult& ascent, const ReturnPlan& plan,
-                                 const FlightSettings& settings, const LandingRequirements& requirements, const Us76Atmosphere& atmosphere) {
+DescentResult simulate_return_in(const Vehicle& vehicle, const Mission& mission, const AscentResult& ascent,
+                                 const ReturnPlan& plan, const FlightSettings& settings,
+                                 const LandingRequirements& requirements, const Us76Atmosphere& atmosphere) {
   if (!ascent.first_stage_separation) {
     DescentResult none;
     none.reason = "the first stage did not separate: " + ascent.reason;

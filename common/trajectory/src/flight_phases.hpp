@@ -9,7 +9,8 @@ namespace srlv {
 AscentResult simulate_ascent_in(const Vehicle& vehicle, const Mission& mission, const FlightSettings& settings,
                                 const Us76Atmosphere& atmosphere);
 
-DescentResult simulate_return_in(const Vehicle& vehicle, const Mission& mission, const AscentResult& ascent, const ReturnPlan& plan,
-                                 const FlightSettings& settings, const LandingRequirements& requirements, const Us76Atmosphere& atmosphere);
+DescentResult simulate_return_in(const Vehicle& vehicle, const Mission& mission, const AscentResult& ascent,
+                                 const ReturnPlan& plan, const FlightSettings& settings,
+                                 const LandingRequirements& requirements, const Us76Atmosphere& atmosphere);
 
 }  // namespace srlv

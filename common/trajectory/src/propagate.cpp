@@ -17,8 +17,20 @@ namespace srlv {
 namespace {
 
 // Events of a phase, in the order of the root functions.
-enum class RootKind { end_time, propellant, descending, ascending, vertical_speed, orbital_energy, speed, ground, dynamic_pressure,
-                      axial_acceleration, angle_of_attack, heat_flux };
+enum class RootKind {
+  end_time,
+  propellant,
+  descending,
+  ascending,
+  vertical_speed,
+  orbital_energy,
+  speed,
+  ground,
+  dynamic_pressure,
+  axial_acceleration,
+  angle_of_attack,
+  heat_flux
+};
 
 struct Root {
   RootKind kind;
@@ -82,8 +94,8 @@ double specific_energy_Jpkg(const EarthModel& earth, const Vec3& r, const Vec3& 
   return 0.5 * v.squaredNorm() - earth.gravitational_parameter / r.norm();
 }
 
-double root_value(const Root& root, const Phase& p, const PropagationContext& ctx, const FlightConditions& c, double t, const Vec3& r,
-                  const Vec3& v, double m) {
+double root_value(const Root& root, const Phase& p, const PropagationContext& ctx, const FlightConditions& c, double t,
+                  const Vec3& r, const Vec3& v, double m) {
   switch (root.kind) {
     case RootKind::end_time: return t - p.end_time_s;
     case RootKind::propellant: return m - p.min_mass_kg;
@@ -106,7 +118,8 @@ int roots_fn(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   const double* s = N_VGetArrayPointer(y);
   const Vec3 r(s[0], s[1], s[2]), v(s[3], s[4], s[5]);
   const auto& c = in.conditions_at(t, s);
-  for (std::size_t i = 0; i < in.roots.size(); ++i) g[i] = root_value(in.roots[i], in.phase, in.context, c, t, r, v, s[6]);
+  for (std::size_t i = 0; i < in.roots.size(); ++i)
+    g[i] = root_value(in.roots[i], in.phase, in.context, c, t, r, v, s[6]);
   return 0;
 }
 
@@ -114,8 +127,10 @@ std::vector<Root> roots_of(const Phase& p) {
   std::vector<Root> roots;
   if (std::isfinite(p.end_time_s)) roots.push_back({RootKind::end_time, -1, +1});
   if (p.engines > 0) roots.push_back({RootKind::propellant, -1, -1});
-  for (std::size_t i = 0; i < p.descending_through_m.size(); ++i) roots.push_back({RootKind::descending, static_cast<int>(i), -1});
-  for (std::size_t i = 0; i < p.ascending_through_m.size(); ++i) roots.push_back({RootKind::ascending, static_cast<int>(i), +1});
+  for (std::size_t i = 0; i < p.descending_through_m.size(); ++i)
+    roots.push_back({RootKind::descending, static_cast<int>(i), -1});
+  for (std::size_t i = 0; i < p.ascending_through_m.size(); ++i)
+    roots.push_back({RootKind::ascending, static_cast<int>(i), +1});
   if (p.stop_when_vertical_speed_rises_through_zero) roots.push_back({RootKind::vertical_speed, -1, +1});
   if (std::isfinite(p.cutoff_specific_energy_Jpkg)) roots.push_back({RootKind::orbital_energy, -1, +1});
   if (p.stop_below_speed_mps > 0) roots.push_back({RootKind::speed, -1, -1});
@@ -159,7 +174,8 @@ void record_violation(FlightRecord& record, const Phase& p, RootKind kind, doubl
 }
 
 // A recorded point from the conditions of its state (conditions_at's, computed once for the step).
-Sample sample_of(const FlightConditions& c, const PropagationContext& ctx, double t, const Vec3& r, const Vec3& v, double m) {
+Sample sample_of(const FlightConditions& c, const PropagationContext& ctx, double t, const Vec3& r, const Vec3& v,
+                 double m) {
   const auto f = local_frame(r);
   const auto geo = geographic(ctx.earth, r, t);
   const auto orbit = osculating_elements(ctx.earth, r, v);
@@ -198,7 +214,9 @@ double PitchProgram::at(double t) const {
   if (times_s.empty()) return 0.0;
   if (t <= times_s.front()) return pitch_rad.front();
   for (std::size_t i = 1; i < times_s.size(); ++i)
-    if (t <= times_s[i]) return pitch_rad[i - 1] + (pitch_rad[i] - pitch_rad[i - 1]) * (t - times_s[i - 1]) / (times_s[i] - times_s[i - 1]);
+    if (t <= times_s[i])
+      return pitch_rad[i - 1] +
+             (pitch_rad[i] - pitch_rad[i - 1]) * (t - times_s[i - 1]) / (times_s[i] - times_s[i - 1]);
   return pitch_rad.back();
 }
 
@@ -216,12 +234,14 @@ Vec3 guidance_heading(const GuidancePlane& plane, const Vec3& r, const Vec3& v, 
   const double offset_m = r.dot(plane.normal), rate_mps = v.dot(plane.normal);
   const double r_m = r.norm();
   const double restoring_mps2 = plane.gravitational_parameter * offset_m / (r_m * r_m * r_m);
-  const double command_mps2 = -6 * offset_m / (time_to_go_s * time_to_go_s) - 4 * rate_mps / time_to_go_s + restoring_mps2;
+  const double command_mps2 =
+      -6 * offset_m / (time_to_go_s * time_to_go_s) - 4 * rate_mps / time_to_go_s + restoring_mps2;
   const double sin_yaw = std::clamp(command_mps2 / thrust_accel_mps2, -0.5, 0.5);  // at most 30 deg of yaw
   return std::sqrt(1 - sin_yaw * sin_yaw) * along + sin_yaw * across;
 }
 
-FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx, double t, const Vec3& r, const Vec3& v, double m) {
+FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx, double t, const Vec3& r,
+                                   const Vec3& v, double m) {
   FlightConditions c;
   const double rn = r.norm();
   c.altitude_m = rn - ctx.earth.radius_m;
@@ -230,7 +250,7 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   c.speed_mps = c.v_rel_mps.norm();
   const LocalFrame f = local_frame(r);
   c.vertical_speed_mps = c.v_rel_mps.dot(f.up);
-  c.dynamic_pressure_Pa = 0.5 * c.air.density_kgpm3 * c.speed_mps * c.speed_mps;  // Eq. 4.1
+  c.dynamic_pressure_Pa = 0.5 * c.air.density_kgpm3 * c.speed_mps * c.speed_mps;               // Eq. 4.1
   c.heat_flux_W_per_m2 = 0.5 * c.air.density_kgpm3 * c.speed_mps * c.speed_mps * c.speed_mps;  // Eq. 4.3
   c.mach = c.air.speed_of_sound_mps > 0 ? c.speed_mps / c.air.speed_of_sound_mps : 0;
   const bool moving = c.speed_mps > 1e-3;
@@ -247,7 +267,8 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   switch (p.attitude) {
     case Attitude::pitch_program: {
       const double pitch = p.pitch.at(t - p.start_time_s);
-      c.body_axis = std::cos(pitch) * guidance_heading(p.guidance, r, v, m > 0 ? c.thrust_N / m : 0.0) + std::sin(pitch) * f.up;
+      c.body_axis =
+          std::cos(pitch) * guidance_heading(p.guidance, r, v, m > 0 ? c.thrust_N / m : 0.0) + std::sin(pitch) * f.up;
       break;
     }
     case Attitude::fixed:
@@ -263,7 +284,6 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   }
   c.angle_of_attack_rad = moving ? std::acos(std::clamp(c.body_axis.dot(wind_axis), -1.0, 1.0)) : 0.0;
 
-
   // Below a millipascal of dynamic pressure (above about 250 km on an ascent) the aerodynamic
   // acceleration q S C / m is under 1.2e-4 m/s^2 for any vehicle here (S < 20 m^2, C < 3, m > 500
   // kg), under 0.04 m/s over a 300 s burn: not computed.
@@ -271,11 +291,12 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
   if (moving && c.dynamic_pressure_Pa > kNegligibleDynamicPressure_Pa) {
     const double s_ref = kPi * p.body.diameter_m * p.body.diameter_m / 4;
     const double qs = c.dynamic_pressure_Pa * s_ref;
-    FlowConditions flow{.mach = c.mach,
-                        .reynolds_per_m = c.air.viscosity_Pas > 0 ? c.air.density_kgpm3 * c.speed_mps / c.air.viscosity_Pas : 0,
-                        .angle_of_attack_rad = c.angle_of_attack_rad,
-                        .thrusting = c.thrust_N > 0,
-                        .thrust_coefficient = c.thrust_N / qs};
+    FlowConditions flow{
+        .mach = c.mach,
+        .reynolds_per_m = c.air.viscosity_Pas > 0 ? c.air.density_kgpm3 * c.speed_mps / c.air.viscosity_Pas : 0,
+        .angle_of_attack_rad = c.angle_of_attack_rad,
+        .thrusting = c.thrust_N > 0,
+        .thrust_coefficient = c.thrust_N / qs};
     const auto k = aerodynamic_coefficients(p.body, flow);
     // Lift acts toward the leading end's side of the wind: the nose nose-first, the base base-first.
     const Vec3 leading = c.angle_of_attack_rad > kPi / 2 ? Vec3(-c.body_axis) : c.body_axis;
@@ -284,14 +305,16 @@ FlightConditions flight_conditions(const Phase& p, const PropagationContext& ctx
     lift_axis = n > 1e-9 ? Vec3(lift_axis / n) : Vec3::Zero();
     c.aerodynamic_force_N = qs * (-k.drag * wind_axis + k.lift * lift_axis);
   }
-  c.axial_acceleration_g = std::abs(c.thrust_N + c.aerodynamic_force_N.dot(c.body_axis)) / (m * kStandardGravity_mps2);  // Eq. 4.2
+  c.axial_acceleration_g =
+      std::abs(c.thrust_N + c.aerodynamic_force_N.dot(c.body_axis)) / (m * kStandardGravity_mps2);  // Eq. 4.2
   return c;
 }
 
 namespace {
 PhaseStop work_exhausted(double t_s) {
   return {StopReason::failure, -1,
-          "no end after " + std::to_string(kMaxRhsCallsPerFlight) + " evaluations of the equations of motion (at t = " + std::to_string(t_s) + " s)"};
+          "no end after " + std::to_string(kMaxRhsCallsPerFlight) +
+              " evaluations of the equations of motion (at t = " + std::to_string(t_s) + " s)"};
 }
 }  // namespace
 
@@ -333,7 +356,8 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
 
   PhaseHistory* history = nullptr;
   if (record.history) {
-    if (record.history->empty() || record.history->back().name != phase.name) record.history->push_back({phase.name, {}});
+    if (record.history->empty() || record.history->back().name != phase.name)
+      record.history->push_back({phase.name, {}});
     history = &record.history->back();  // a phase split at an event continues its history
   }
   const auto observe = [&](double t) {
@@ -368,8 +392,9 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
       break;
     }
     if (flag < 0) {
-      stop = flag == ARK_RHSFUNC_FAIL ? PhaseStop{StopReason::non_finite, -1, "non-finite state"}
-                                      : PhaseStop{StopReason::failure, -1, "integrator failure " + std::to_string(flag)};
+      stop = flag == ARK_RHSFUNC_FAIL
+                 ? PhaseStop{StopReason::non_finite, -1, "non-finite state"}
+                 : PhaseStop{StopReason::failure, -1, "integrator failure " + std::to_string(flag)};
       break;
     }
     const auto c = observe(t);
@@ -406,7 +431,8 @@ PhaseStop propagate(const Phase& phase, const PropagationContext& ctx, StateAt& 
   state.r_m = Vec3(y[0], y[1], y[2]);
   state.v_mps = Vec3(y[3], y[4], y[5]);
   state.mass_kg = y[6];
-  if (!std::isfinite(state.r_m.squaredNorm() + state.v_mps.squaredNorm() + state.mass_kg)) stop = {StopReason::non_finite, -1, "non-finite state"};
+  if (!std::isfinite(state.r_m.squaredNorm() + state.v_mps.squaredNorm() + state.mass_kg))
+    stop = {StopReason::non_finite, -1, "non-finite state"};
   return stop;
 }
 

@@ -80,11 +80,18 @@ std::optional<double> model_default(const config::Document& doc, const std::stri
 double nominal_of(const config::Document& doc, const std::string& path, int line) {
   if (const auto n = study::number_at(doc.config(), path, doc.file_name(), line)) return n->value;
   if (const auto d = model_default(doc, path)) return *d;
-  throw config::ConfigError(doc.file_name(), line, path, "is not set in the design and has no model default known here: give its value in the config");
+  throw config::ConfigError(
+      doc.file_name(), line, path,
+      "is not set in the design and has no model default known here: give its value in the config");
 }
 
 UncertainParameter make(std::string path, double nominal, double change, bool relative, bool one_sided = false) {
-  return {.path = std::move(path), .nominal = nominal, .change = change, .change_down = change, .relative = relative, .one_sided = one_sided,
+  return {.path = std::move(path),
+          .nominal = nominal,
+          .change = change,
+          .change_down = change,
+          .relative = relative,
+          .one_sided = one_sided,
           .distribution = Distribution::uniform};
 }
 
@@ -101,7 +108,8 @@ std::vector<ParameterSource> default_parameters(const config::Document& doc) {
       make("model_factors.isp", 1.0, errors.isp, false),
   };
   if (liquid) {
-    out.push_back(make("propulsion_constants.unused_propellant_fraction", at("propulsion_constants.unused_propellant_fraction"), 0.5, true));
+    out.push_back(make("propulsion_constants.unused_propellant_fraction",
+                       at("propulsion_constants.unused_propellant_fraction"), 0.5, true));
     out.push_back(make("liquid_constants.ullage_fraction", at("liquid_constants.ullage_fraction"), 0.1, true));
   }
   out.push_back(make("model_factors.stage_length", 1.0, errors.stage_length, false));
@@ -112,7 +120,8 @@ std::vector<ParameterSource> default_parameters(const config::Document& doc) {
   out.push_back(make("cost.transcost.f10_development", at("cost.transcost.f10_development"), 0.05, false));
   out.push_back(make("cost.transcost.f10_manufacturing", at("cost.transcost.f10_manufacturing"), 0.05, false));
   out.push_back(make("cost.transcost.f11_manufacturing", at("cost.transcost.f11_manufacturing"), 0.05, false));
-  if (const double fc = at("cost.transcost.fc"); fc < 1.0) out.push_back(make("cost.transcost.fc", fc, 1.0 - fc, false, true));  // vertical assembly on the pad
+  if (const double fc = at("cost.transcost.fc"); fc < 1.0)
+    out.push_back(make("cost.transcost.fc", fc, 1.0 - fc, false, true));  // vertical assembly on the pad
   {
     // Learning 0.75-0.95 (the thesis's range; the sweep's too), around the design's own.
     auto learning = make("cost.learning_factor", at("cost.learning_factor"), 0, false);
@@ -125,7 +134,8 @@ std::vector<ParameterSource> default_parameters(const config::Document& doc) {
   if (reusable) {
     const double recovery = at("cost.recovery_fraction");
     out.push_back(make("cost.recovery_fraction", recovery, 0.1, false, recovery < 0.1));
-    out.push_back(make("cost.refurbishment_fraction", at("cost.refurbishment_fraction"), 0.1, false, at("cost.refurbishment_fraction") < 0.1));
+    out.push_back(make("cost.refurbishment_fraction", at("cost.refurbishment_fraction"), 0.1, false,
+                       at("cost.refurbishment_fraction") < 0.1));
   }
   std::vector<ParameterSource> sources;
   for (auto& p : out) sources.push_back({std::move(p), 0});
@@ -160,7 +170,8 @@ std::vector<ParameterSource> uncertain_parameters(const config::Document& doc) {
     const int line = doc.line_of(where);
     if (!p.has_path() || p.path().empty()) doc.fail(where, "names no path");
     if (!p.has_change() || !std::isfinite(p.change()) || !(p.change() > 0))
-      doc.fail({{"sensitivity"}, {"parameter", i}, {"change"}}, "must be given and positive (the sign comes from the + and - rows)");
+      doc.fail({{"sensitivity"}, {"parameter", i}, {"change"}},
+               "must be given and positive (the sign comes from the + and - rows)");
     if (p.has_change_down() && (!std::isfinite(p.change_down()) || !(p.change_down() > 0)))
       doc.fail({{"sensitivity"}, {"parameter", i}, {"change_down"}}, "must be positive");
     UncertainParameter u{.path = p.path(),
@@ -169,29 +180,33 @@ std::vector<ParameterSource> uncertain_parameters(const config::Document& doc) {
                          .change_down = p.has_change_down() ? p.change_down() : p.change(),
                          .relative = p.relative(),
                          .one_sided = p.one_sided(),
-                         .distribution = p.distribution() == config::SensitivityParameter::NORMAL       ? Distribution::normal
-                                         : p.distribution() == config::SensitivityParameter::TRIANGULAR ? Distribution::triangular
-                                                                                                        : Distribution::uniform};
+                         .distribution = p.distribution() == config::SensitivityParameter::NORMAL ? Distribution::normal
+                                         : p.distribution() == config::SensitivityParameter::TRIANGULAR
+                                             ? Distribution::triangular
+                                             : Distribution::uniform};
     out.push_back({std::move(u), line});
   }
   return out;
 }
 
-config::Config with_values(const config::Config& base, const std::vector<ParameterSource>& parameters, const std::vector<double>& values,
-                           const std::string& file) {
+config::Config with_values(const config::Config& base, const std::vector<ParameterSource>& parameters,
+                           const std::vector<double>& values, const std::string& file) {
   config::Config c = base;
-  for (std::size_t k = 0; k < parameters.size(); ++k) study::set_number(c, parameters[k].parameter.path, values[k], file, parameters[k].line);
+  for (std::size_t k = 0; k < parameters.size(); ++k)
+    study::set_number(c, parameters[k].parameter.path, values[k], file, parameters[k].line);
   return c;
 }
 
 bool vehicle_depends_on(const std::vector<ParameterSource>& parameters) {
-  return std::any_of(parameters.begin(), parameters.end(), [](const ParameterSource& p) { return !p.parameter.path.starts_with("cost."); });
+  return std::any_of(parameters.begin(), parameters.end(),
+                     [](const ParameterSource& p) { return !p.parameter.path.starts_with("cost."); });
 }
 
 DesignOutcome evaluate_design(const config::Document& doc, const CerTable& cers, bool fly) {
   DesignOutcome out;
-  auto inputs = problem::read_problem_inputs(doc, problem::InputsOf::fixed_design,
-                                             fly ? problem::FlightInputsOf::ascent_and_return : problem::FlightInputsOf::none);
+  auto inputs =
+      problem::read_problem_inputs(doc, problem::InputsOf::fixed_design,
+                                   fly ? problem::FlightInputsOf::ascent_and_return : problem::FlightInputsOf::none);
   inputs.models.cers = cers;
   auto e = problem::evaluate(inputs, {.flights = fly ? problem::Flights::ascent_and_return : problem::Flights::none});
   if (!e.built()) {

@@ -10,8 +10,9 @@ namespace srlv::uncertainty {
 
 problem::Evaluation to_evaluation(const SampleOutcome& o) {
   problem::Evaluation e;
-  e.fitness_case = !o.built ? problem::FitnessCase::infeasible_vehicle : o.orbit_reached ? problem::FitnessCase::orbit_reached
-                                                                                          : problem::FitnessCase::orbit_not_reached;
+  e.fitness_case = !o.built          ? problem::FitnessCase::infeasible_vehicle
+                   : o.orbit_reached ? problem::FitnessCase::orbit_reached
+                                     : problem::FitnessCase::orbit_not_reached;
   e.price_per_flight = o.built ? o.price_per_flight : 0.0;
   e.gtow_kg = o.built ? o.gtow_kg : 0.0;
   e.fitness = {{e.price_per_flight}, 0.0};
@@ -63,7 +64,8 @@ SampleOutcome MonteCarloPlan::evaluate_values(const std::vector<double>& values,
       // The vehicle and its flight are the nominal's: only the price changes.
       const auto p = config::read_cost_parameters(*doc);
       const auto cost = price_vehicle(*nominal_.vehicle, p, cers, propellants_);
-      out = {true, MoneyConverter(p.currency, p.year).from_keur2015(cost.price_per_flight), nominal_.gtow_kg, nominal_.orbit_reached, nominal_.landed};
+      out = {true, MoneyConverter(p.currency, p.year).from_keur2015(cost.price_per_flight), nominal_.gtow_kg,
+             nominal_.orbit_reached, nominal_.landed};
       return out;
     }
     const auto e = evaluate_design(*doc, cers, true);
@@ -75,7 +77,8 @@ SampleOutcome MonteCarloPlan::evaluate_values(const std::vector<double>& values,
 }
 
 SampleOutcome MonteCarloPlan::evaluate(const std::vector<double>& sample) const {
-  if (sample.size() != vector_size()) throw InputError(fmt::format("a Monte Carlo sample of {} values, not {}", sample.size(), vector_size()));
+  if (sample.size() != vector_size())
+    throw InputError(fmt::format("a Monte Carlo sample of {} values, not {}", sample.size(), vector_size()));
   const std::vector<double> values(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(plain_.size()));
   if (!cer_errors_) return evaluate_values(values, cers_);
   const auto& all = cers_.all();
@@ -128,7 +131,8 @@ std::string MonteCarloPlan::samples_csv(const std::vector<SampleOutcome>& result
     f += std::to_string(i);
     for (double v : d.values) f += fmt::format(",{:.9g}", v);
     const auto& s = results[i];
-    f += fmt::format(",{},{:.3f},{:.4f},{},{}\n", s.built, s.gtow_kg, s.price_per_flight, s.orbit_reached, s.landed ? (*s.landed ? "true" : "false") : "");
+    f += fmt::format(",{},{:.3f},{:.4f},{},{}\n", s.built, s.gtow_kg, s.price_per_flight, s.orbit_reached,
+                     s.landed ? (*s.landed ? "true" : "false") : "");
   }
   return f;
 }

@@ -17,7 +17,9 @@ std::vector<OneAtATimeCase> one_at_a_time(std::span<const UncertainParameter> pa
   return out;
 }
 
-double change_pct(double x, double x0) { return x0 == 0 ? std::numeric_limits<double>::quiet_NaN() : 100.0 * (x / x0 - 1.0); }
+double change_pct(double x, double x0) {
+  return x0 == 0 ? std::numeric_limits<double>::quiet_NaN() : 100.0 * (x / x0 - 1.0);
+}
 
 // Steele, Lea and Flood, "Fast splittable pseudorandom number generators" (2014): the finaliser
 // of SplitMix64, a bijection that spreads nearby inputs over the whole range.
@@ -49,13 +51,15 @@ double draw(const UncertainParameter& p, SampleStream& s) {
       const double mode = std::clamp(p.nominal, lo, hi), u = s.uniform();
       if (!(hi > lo)) return lo;
       const double split = (mode - lo) / (hi - lo);
-      return u < split ? lo + std::sqrt(u * (hi - lo) * (mode - lo)) : hi - std::sqrt((1.0 - u) * (hi - lo) * (hi - mode));
+      return u < split ? lo + std::sqrt(u * (hi - lo) * (mode - lo))
+                       : hi - std::sqrt((1.0 - u) * (hi - lo) * (hi - mode));
     }
   }
   return p.nominal;
 }
 
-SampleDraw draw_sample(std::span<const UncertainParameter> parameters, std::size_t extra_normals, std::uint64_t seed, std::uint64_t index) {
+SampleDraw draw_sample(std::span<const UncertainParameter> parameters, std::size_t extra_normals, std::uint64_t seed,
+                       std::uint64_t index) {
   SampleStream s(seed, index);
   SampleDraw out;
   out.values.reserve(parameters.size());

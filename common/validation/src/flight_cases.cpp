@@ -84,13 +84,18 @@ ValidationTable ses10_table(const Ses10Flight& flown) {
   const double inertial = inertial_azimuth_rad(earth, mission.latitude_rad, *mission.launch_azimuth_rad, speed_mps);
   const double plane_deg = std::acos(std::cos(mission.latitude_rad) * std::sin(inertial)) * 180 / kPi;
   const double thesis_inclination_deg = t.number(t.rows() - 1, "thesis");
-  const double azimuth_for_thesis_deg = launch_azimuth_rad(earth, mission.latitude_rad, deg_to_rad(thesis_inclination_deg), speed_mps) * 180 / kPi;
-  out.note = "ascent: " + a.reason + "\nreturn: " + d.reason +
-             fmt::format("\nfinal_inclination: an 85 deg azimuth from 28.61 deg is an inclination of {:.2f} deg (spherical trigonometry, "
-                         "Earth rotation included); the thesis's {:.2f} deg would need an azimuth of {:.1f} deg (or {:.1f}) and "
-                         "cannot be reached by holding 85 deg. The thesis's upper-stage pitch points (Table 4.1) were tuned to its model: here they end "
-                         "short of an orbit (examples/falcon9_ft_ses10.pbtxt carries re-tuned ones).",
-                         plane_deg, thesis_inclination_deg, azimuth_for_thesis_deg, 180 - azimuth_for_thesis_deg);
+  const double azimuth_for_thesis_deg =
+      launch_azimuth_rad(earth, mission.latitude_rad, deg_to_rad(thesis_inclination_deg), speed_mps) * 180 / kPi;
+  out.note =
+      "ascent: " + a.reason + "\nreturn: " + d.reason +
+      fmt::format(
+          "\nfinal_inclination: an 85 deg azimuth from 28.61 deg is an inclination of {:.2f} deg (spherical "
+          "trigonometry, "
+          "Earth rotation included); the thesis's {:.2f} deg would need an azimuth of {:.1f} deg (or {:.1f}) and "
+          "cannot be reached by holding 85 deg. The thesis's upper-stage pitch points (Table 4.1) were tuned to its "
+          "model: here they end "
+          "short of an orbit (examples/falcon9_ft_ses10.pbtxt carries re-tuned ones).",
+          plane_deg, thesis_inclination_deg, azimuth_for_thesis_deg, 180 - azimuth_for_thesis_deg);
   return out;
 }
 

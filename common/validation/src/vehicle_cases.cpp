@@ -44,7 +44,8 @@ std::optional<double> optional_number(const CsvTable& t, std::size_t r, const ch
 ValidationTable propulsion_table(const char* path, std::string title, std::string stats, StageKind kind,
                                  const PropellantCatalog& propellants, const VehicleModelConstants& constants) {
   const auto t = table(path);
-  ValidationTable out{std::move(title), std::move(stats),
+  ValidationTable out{std::move(title),
+                      std::move(stats),
                       {{"corrected vacuum thrust", "kN", {}, "corrected_vacuum_thrust"},
                        {"corrected specific impulse", "s", {}, "corrected_specific_impulse"},
                        {"propellant mass", "kg", {}, "propellant_mass"}}};
@@ -53,7 +54,8 @@ ValidationTable propulsion_table(const char* path, std::string title, std::strin
     auto d = design_of(t, r, kind, kind == StageKind::solid ? "HTPB" : t.cell(r, "propellant"));
     if (kind == StageKind::solid) d.thrust_vector_control = t.cell(r, "tvc") == "1";
     const auto s = must_build(d, {.first = false, .top = true}, propellants, constants, Interstage::omitted, name);
-    out.figures[0].rows.push_back({name, t.number(r, "actual_thrust_kN"), t.number(r, "thesis_thrust_kN"), s.thrust_vac_N / 1e3});
+    out.figures[0].rows.push_back(
+        {name, t.number(r, "actual_thrust_kN"), t.number(r, "thesis_thrust_kN"), s.thrust_vac_N / 1e3});
     out.figures[1].rows.push_back({name, t.number(r, "actual_isp_s"), t.number(r, "thesis_isp_s"), s.engine.isp_vac_s});
     out.figures[2].rows.push_back(
         {name, t.number(r, "actual_propellant_kg"), t.number(r, "thesis_propellant_kg"), s.propellant_mass_kg});
@@ -94,7 +96,8 @@ ValidationTable liquid_engine_propulsion(const PropellantCatalog& p, const Vehic
 
 ValidationTable liquid_engine_length_and_mass(const PropellantCatalog& propellants, const VehicleModelConstants& c) {
   const auto t = table("validation/table_3_4_liquid_engines.csv");
-  ValidationTable out{"Table 3.8: liquid rocket engine length and mass", "3.9",
+  ValidationTable out{"Table 3.8: liquid rocket engine length and mass",
+                      "3.9",
                       {{"expansion ratio", "-", {}, ""},
                        {"engine length", "m", {}, "engine_length"},
                        {"engine mass", "kg", {}, "engine_mass"}}};
@@ -105,12 +108,12 @@ ValidationTable liquid_engine_length_and_mass(const PropellantCatalog& propellan
     const auto relations = propellants.get(d.propellant).engine_relations;
     const double F = s.engine.thrust_vac_N;
     // The expansion ratio follows from the pressure ratio; the thesis lists only the actual one.
-    out.figures[0].rows.push_back({name, t.number(r, "actual_expansion_ratio"), t.number(r, "actual_expansion_ratio"),
-                                   s.engine.expansion_ratio});
-    out.figures[1].rows.push_back(
-        {name, optional_number(t, r, "actual_engine_length_m"), t.number(r, "thesis_engine_length_m"), engine_length_m(F, relations)});
-    out.figures[2].rows.push_back(
-        {name, optional_number(t, r, "actual_engine_mass_kg"), t.number(r, "thesis_engine_mass_kg"), engine_mass_kg(F, relations)});
+    out.figures[0].rows.push_back(
+        {name, t.number(r, "actual_expansion_ratio"), t.number(r, "actual_expansion_ratio"), s.engine.expansion_ratio});
+    out.figures[1].rows.push_back({name, optional_number(t, r, "actual_engine_length_m"),
+                                   t.number(r, "thesis_engine_length_m"), engine_length_m(F, relations)});
+    out.figures[2].rows.push_back({name, optional_number(t, r, "actual_engine_mass_kg"),
+                                   t.number(r, "thesis_engine_mass_kg"), engine_mass_kg(F, relations)});
   }
   return out;
 }
@@ -119,7 +122,8 @@ ValidationTable liquid_stages(const PropellantCatalog& propellants, const Vehicl
   const auto t = table("validation/table_3_4_liquid_engines.csv");
   auto uncorrected = constants;
   uncorrected.liquid.inert_mass_correction = 1.0;
-  ValidationTable out{"Table 3.10: liquid rocket stages (inert mass before the 1.31862 correction)", "3.11",
+  ValidationTable out{"Table 3.10: liquid rocket stages (inert mass before the 1.31862 correction)",
+                      "3.11",
                       {{"stage length", "m", {}, "stage_length"}, {"stage inert mass", "kg", {}, "stage_inert_mass"}}};
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const auto name = t.cell(r, "vehicle_stage");
@@ -127,11 +131,12 @@ ValidationTable liquid_stages(const PropellantCatalog& propellants, const Vehicl
     d.engines = static_cast<int>(t.number(r, "engines"));
     const bool top = t.cell(r, "top_stage") == "1";
     const StagePosition position{.first = t.cell(r, "stage_position") == "1", .top = top};
-    const auto s = must_build(d, position, propellants, uncorrected, top ? Interstage::omitted : Interstage::included, name);
+    const auto s =
+        must_build(d, position, propellants, uncorrected, top ? Interstage::omitted : Interstage::included, name);
     out.figures[0].rows.push_back(
         {name, optional_number(t, r, "actual_stage_length_m"), t.number(r, "thesis_stage_length_m"), s.body_length_m});
-    out.figures[1].rows.push_back(
-        {name, optional_number(t, r, "actual_stage_inert_kg"), t.number(r, "thesis_stage_inert_kg"), s.inert_mass_kg()});
+    out.figures[1].rows.push_back({name, optional_number(t, r, "actual_stage_inert_kg"),
+                                   t.number(r, "thesis_stage_inert_kg"), s.inert_mass_kg()});
   }
   return out;
 }
@@ -159,12 +164,14 @@ ReuseMode reuse_mode_named(const std::string& name) {
 
 ValidationTable reusable_falcon9(const PropellantCatalog& propellants, const VehicleModelConstants& c) {
   const auto cases = table("validation/table_3_15_falcon9_ft.csv");
-  ValidationTable out{"Table 3.15: expendable and reusable (RTLS) Falcon 9 FT", "",
+  ValidationTable out{"Table 3.15: expendable and reusable (RTLS) Falcon 9 FT",
+                      "",
                       {{"first-stage inert mass", "kg", {}, ""},
                        {"delta-V, first-stage ascent", "m/s", {}, ""},
                        {"delta-V, second stage", "m/s", {}, ""},
                        {"delta-V, total ascent", "m/s", {}, ""}}};
-  const std::vector<std::string> quantities{"first_stage_inert_kg", "delta_v1_mps", "delta_v2_mps", "delta_v_total_mps"};
+  const std::vector<std::string> quantities{"first_stage_inert_kg", "delta_v1_mps", "delta_v2_mps",
+                                            "delta_v_total_mps"};
   for (std::size_t r = 0; r < cases.rows(); ++r) {
     const auto name = cases.cell(r, "case");
     const auto design = falcon9_ft(cases.number(r, "payload_kg"), reuse_mode_named(cases.cell(r, "mode")),
@@ -176,7 +183,8 @@ ValidationTable reusable_falcon9(const PropellantCatalog& propellants, const Veh
     const auto& s2 = v.stages[1];
     const double g0 = kStandardGravity_mps2;
     const double upper_kg = v.gtow_kg - s1.wet_mass_kg();
-    const double dv1 = s1.engine.isp_vac_s * g0 * std::log(v.gtow_kg / (v.gtow_kg - (s1.propellant_mass_kg - s1.reserved_propellant_kg)));
+    const double dv1 = s1.engine.isp_vac_s * g0 *
+                       std::log(v.gtow_kg / (v.gtow_kg - (s1.propellant_mass_kg - s1.reserved_propellant_kg)));
     const double dv2 = s2.engine.isp_vac_s * g0 * std::log(upper_kg / (upper_kg - s2.propellant_mass_kg));
     const double ours[] = {s1.inert_mass_kg(), dv1, dv2, dv1 + dv2};
     for (std::size_t q = 0; q < quantities.size(); ++q)

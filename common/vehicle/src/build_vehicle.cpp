@@ -114,8 +114,10 @@ Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, co
       s.mass_flow_kgps, design.burn_time_s,
       solid ? c.propulsion.sliver_fraction : c.propulsion.unused_propellant_fraction);  // Eq. 3.13, 3.19
 
-  if (solid) size_solid_body(s, *p, c);
-  else size_liquid_body(s, *p, position, c);
+  if (solid)
+    size_solid_body(s, *p, c);
+  else
+    size_liquid_body(s, *p, position, c);
   // The length factor on the body and its nozzle, before the interstage that depends on the nozzle.
   s.body_length_m *= c.factors.stage_length;
   s.nozzle_length_m *= c.factors.stage_length;
@@ -132,11 +134,11 @@ Outcome<Stage> build_stage(const StageDesign& design, StagePosition position, co
                                  Element::thrust_vector_control, Element::interstage, Element::pad_interface},
                                 c.correction_allocation, c.solid_equipment);
   } else {
-    apply_inert_mass_correction(s.masses, c.liquid.inert_mass_correction,
-                                {Element::oxidizer_tank, Element::fuel_tank, Element::thermal_protection,
-                                 Element::intertank, Element::thrust_structure, Element::engines, Element::interstage,
-                                 Element::pad_interface},
-                                c.correction_allocation, c.liquid_equipment);
+    apply_inert_mass_correction(
+        s.masses, c.liquid.inert_mass_correction,
+        {Element::oxidizer_tank, Element::fuel_tank, Element::thermal_protection, Element::intertank,
+         Element::thrust_structure, Element::engines, Element::interstage, Element::pad_interface},
+        c.correction_allocation, c.liquid_equipment);
   }
   // The inert-mass factor on every element of the stage, the correction's mass included.
   for (std::size_t e = 0; e < kElementCount; ++e) s.masses[static_cast<Element>(e)] *= c.factors.stage_inert_mass;

@@ -19,20 +19,25 @@ void optimum_section(ReportBuilder& report, const std::optional<nlohmann::json>&
   auto& page = report.page();
   page.heading("Optimum");
   if (!optimum) {
-    page.verdict(false, "The campaign did not finish: there is no optimum.json (it was stopped before its results were written, or is still running). "
-                        "generations.csv holds what it did.");
+    page.verdict(false,
+                 "The campaign did not finish: there is no optimum.json (it was stopped before its results were "
+                 "written, or is still running). "
+                 "generations.csv holds what it did.");
     return;
   }
   const auto& o = *optimum;
   const bool feasible = o.value("feasible", false);
-  const std::string unit = o.contains("currency") ? fmt::format("k {} (FY{})", o.value("currency", ""), o.value("year", 0)) : "k";
+  const std::string unit =
+      o.contains("currency") ? fmt::format("k {} (FY{})", o.value("currency", ""), o.value("year", 0)) : "k";
   if (feasible)
-    page.verdict(true, fmt::format("A feasible design: it reaches the target orbit; price per flight {:.0f} {}, GTOW {:.0f} kg.",
-                                   o.value("price_per_flight", NAN), unit, o.value("gtow_kg", NAN)));
+    page.verdict(
+        true, fmt::format("A feasible design: it reaches the target orbit; price per flight {:.0f} {}, GTOW {:.0f} kg.",
+                          o.value("price_per_flight", NAN), unit, o.value("gtow_kg", NAN)));
   else
     page.verdict(false, "No feasible design: the best design found does not reach the target orbit (" +
                             o.value("reason", std::string("no reason given")) +
-                            "). The figures below are those of the best infeasible design; a larger budget (--generations) or wider bounds may help.");
+                            "). The figures below are those of the best infeasible design; a larger budget "
+                            "(--generations) or wider bounds may help.");
   if (o.contains("reuse_note")) page.paragraph(o.at("reuse_note").get<std::string>() + ".");
   Table summary = field_table(o, "optimum.json", "",
                               {{"price per flight [" + unit + "]", "price_per_flight", 1},
@@ -62,17 +67,19 @@ void vehicle_and_cost_section(ReportBuilder& report, const std::optional<nlohman
     return;
   }
   const auto& c = *costs;
-  const std::string unit = c.contains("/cost/unit"_json_pointer) ? c.at("/cost/unit"_json_pointer).get<std::string>() : c.value("cost_unit", "k");
-  Table stages({"stage", "propellant", "engines", "vacuum thrust [N]", "vacuum Isp [s]", "propellant [kg]", "inert mass [kg]", "length [m]",
-                "diameter [m]", "TFU [" + unit + "]"},
+  const std::string unit = c.contains("/cost/unit"_json_pointer) ? c.at("/cost/unit"_json_pointer).get<std::string>()
+                                                                 : c.value("cost_unit", "k");
+  Table stages({"stage", "propellant", "engines", "vacuum thrust [N]", "vacuum Isp [s]", "propellant [kg]",
+                "inert mass [kg]", "length [m]", "diameter [m]", "TFU [" + unit + "]"},
                "cost.json");
   const auto& list = c.at("stages");
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string p = fmt::format("/stages/{}", k);
-    stages.add_row({Table::text(std::to_string(k + 1)), Table::text(list[k].value("propellant", "")), Table::figure(c, p + "/engines", 0),
-                    Table::figure(c, p + "/thrust_vac_N", 0), Table::figure(c, p + "/isp_vac_s", 1), Table::figure(c, p + "/propellant_mass_kg", 0),
-                    Table::figure(c, p + "/inert_mass_kg", 0), Table::figure(c, p + "/length_m", 2), Table::figure(c, p + "/diameter_m", 2),
-                    Table::figure(c, p + "/tfu_cost", 0)});
+    stages.add_row({Table::text(std::to_string(k + 1)), Table::text(list[k].value("propellant", "")),
+                    Table::figure(c, p + "/engines", 0), Table::figure(c, p + "/thrust_vac_N", 0),
+                    Table::figure(c, p + "/isp_vac_s", 1), Table::figure(c, p + "/propellant_mass_kg", 0),
+                    Table::figure(c, p + "/inert_mass_kg", 0), Table::figure(c, p + "/length_m", 2),
+                    Table::figure(c, p + "/diameter_m", 2), Table::figure(c, p + "/tfu_cost", 0)});
   }
   page.table(stages);
   page.table(field_table(c, "cost.json", "/vehicle",
@@ -96,7 +103,9 @@ void vehicle_and_cost_section(ReportBuilder& report, const std::optional<nlohman
                           {"theoretical first unit (TFU)", "tfu", 0}}));
   // The price per flight by category: one stacked bar, operations split into its parts.
   const auto& cost = c.at("cost");
-  const auto money = [&](const char* key) { return cost.contains(key) && cost.at(key).is_number() ? cost.at(key).get<double>() : 0.0; };
+  const auto money = [&](const char* key) {
+    return cost.contains(key) && cost.at(key).is_number() ? cost.at(key).get<double>() : 0.0;
+  };
   std::vector<std::pair<std::string, double>> categories = {{"development (amortised)", money("development_amortized")},
                                                             {"manufacturing", money("manufacturing")}};
   if (cost.contains("operations_breakdown"))
@@ -128,8 +137,9 @@ void vehicle_and_cost_section(ReportBuilder& report, const std::optional<nlohman
   report.plot(category);
   // Each stage's TFU and development by element: stacked bars per stage.
   if (cost.contains("items") && cost.contains("stages")) {
-    for (const auto& [key, title] : std::vector<std::pair<std::string, std::string>>{{"tfu", "Theoretical first unit cost per stage by element"},
-                                                                                        {"development", "Development cost per stage by element"}}) {
+    for (const auto& [key, title] :
+         std::vector<std::pair<std::string, std::string>>{{"tfu", "Theoretical first unit cost per stage by element"},
+                                                          {"development", "Development cost per stage by element"}}) {
       Plot p;
       p.name = "cost_stage_" + key;
       p.title = title;
@@ -149,7 +159,8 @@ void vehicle_and_cost_section(ReportBuilder& report, const std::optional<nlohman
         b.add(fmt::format("stage {}", stage), v, stage - 0.3, stage + 0.3, top[stage], top[stage] + v);
         top[stage] += v;
       }
-      for (std::size_t k = 1; k < top.size(); ++k) p.x_tics.push_back({static_cast<double>(k), fmt::format("stage {}", k)});
+      for (std::size_t k = 1; k < top.size(); ++k)
+        p.x_tics.push_back({static_cast<double>(k), fmt::format("stage {}", k)});
       for (auto& [name, b] : by_element) p.boxes.push_back(std::move(b));
       report.plot(p);
     }
@@ -169,7 +180,7 @@ void convergence_section(ReportBuilder& report) {
     return;
   }
   // Per island and generation, the best (lowest) fitness; per generation, the share of members that reach the orbit.
-  std::map<int, std::map<int, double>> best;  // island -> generation -> fitness
+  std::map<int, std::map<int, double>> best;    // island -> generation -> fitness
   std::map<int, std::pair<int, int>> feasible;  // generation -> (reaching orbit, members)
   for (std::size_t i = 0; i < g->rows(); ++i) {
     const int gen = static_cast<int>((*generation)[i]), isl = static_cast<int>((*island)[i]);
@@ -227,8 +238,10 @@ void return_front_section(ReportBuilder& report, const std::optional<nlohmann::j
   const auto front = read_csv(report.dir() / "reuse_front.csv");
   if (!front || front->rows() == 0) return;
   report.page().heading("The return's Pareto front");
-  report.page().paragraph("The non-dominated returns of the harmony search (Eq. 6.8-6.11): altitude error, speed and distance at the landing; "
-                          "the one flown is the closest to the requirements.");
+  report.page().paragraph(
+      "The non-dominated returns of the harmony search (Eq. 6.8-6.11): altitude error, speed and distance at the "
+      "landing; "
+      "the one flown is the closest to the requirements.");
   Plot p;
   p.name = "return_pareto_front";
   p.title = "Return: landing speed against distance to the landing site";
@@ -239,9 +252,13 @@ void return_front_section(ReportBuilder& report, const std::optional<nlohmann::j
   const auto* distance = front->column("f3_distance");
   const auto* speed = front->column("f2_speed");
   if (distance && speed) p.series.push_back({"Pareto front", *distance, *speed, Series::Style::points, false});
-  if (flight && flight->contains("/descent/landing_distance_m"_json_pointer) && flight->at("/descent/landing_distance_m"_json_pointer).is_number())
-    p.series.push_back({"flown", {flight->at("/descent/landing_distance_m"_json_pointer).get<double>()},
-                        {flight->at("/descent/landing_speed_mps"_json_pointer).get<double>()}, Series::Style::points, false});
+  if (flight && flight->contains("/descent/landing_distance_m"_json_pointer) &&
+      flight->at("/descent/landing_distance_m"_json_pointer).is_number())
+    p.series.push_back({"flown",
+                        {flight->at("/descent/landing_distance_m"_json_pointer).get<double>()},
+                        {flight->at("/descent/landing_speed_mps"_json_pointer).get<double>()},
+                        Series::Style::points,
+                        false});
   report.plot(p);
 }
 
@@ -251,8 +268,11 @@ void campaign_page(ReportBuilder& report) {
   const auto& dir = report.dir();
   const auto optimum = read_json(dir / "optimum.json");
   const auto flight = read_json(dir / "flight.json");
-  report.page().paragraph("The results folder of a campaign (srlv optimize): the optimiser's best design, how the search converged, and the "
-                          "optimum's flight. report.md is the text summary; the figures of the tables come from the JSON files beside this page.");
+  report.page().paragraph(
+      "The results folder of a campaign (srlv optimize): the optimiser's best design, how the search converged, and "
+      "the "
+      "optimum's flight. report.md is the text summary; the figures of the tables come from the JSON files beside this "
+      "page.");
   optimum_section(report, optimum);
   vehicle_and_cost_section(report, read_json(dir / "cost.json"));
   convergence_section(report);

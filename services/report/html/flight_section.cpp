@@ -47,7 +47,8 @@ std::vector<Phase> read_phases(const fs::path& dir) {
 }
 
 // One series per phase of column `y` (scaled) against column `x` (scaled).
-std::vector<Series> phase_series(const std::vector<Phase>& phases, const std::string& x, double x_scale, const std::string& y, double y_scale) {
+std::vector<Series> phase_series(const std::vector<Phase>& phases, const std::string& x, double x_scale,
+                                 const std::string& y, double y_scale) {
   std::vector<Series> out;
   for (const auto& p : phases) {
     const auto* xs = p.data.column(x);
@@ -90,7 +91,8 @@ FlightFacts flight_facts(const fs::path& config_path) {
     f.site_longitude_deg = inputs.mission.longitude_rad * 180 / kPi;
     f.from_config = true;
   } catch (const std::exception& e) {
-    f.note = fmt::format("{} could not be read ({}): the limits drawn are the defaults of the thesis's section 4.3", config_path.filename().string(), e.what());
+    f.note = fmt::format("{} could not be read ({}): the limits drawn are the defaults of the thesis's section 4.3",
+                         config_path.filename().string(), e.what());
   }
   return f;
 }
@@ -99,8 +101,8 @@ void add_limit(Plot& p, double limit, double scale, const std::string& what, con
   if (limit > 0) p.lines.push_back({fmt::format("{} limit {:g} {}", what, limit * scale, unit), limit * scale, false});
 }
 
-Plot time_plot(const std::vector<Phase>& phases, std::string name, std::string quantity, std::string y_column, std::string column, double scale,
-               std::string unit) {
+Plot time_plot(const std::vector<Phase>& phases, std::string name, std::string quantity, std::string y_column,
+               std::string column, double scale, std::string unit) {
   Plot p;
   p.name = std::move(name);
   p.title = quantity + " against time";
@@ -119,8 +121,10 @@ void violation_rows(const nlohmann::json& flight, const std::string& source, con
   for (std::size_t i = 0; i < flight.at(p).size(); ++i) {
     const auto& v = flight.at(p)[i];
     const std::string base = fmt::format("/{}/violations/{}", phase, i);
-    t.add_row({Table::text(v.value("constraint", "")), Table::text(v.value("phase", "")), Table::figure(flight, base + "/time_s", 1),
-               Table::text(number_text(v.value("altitude_m", NAN) / 1e3, 2)), Table::figure(flight, base + "/limit", 2)});
+    t.add_row({Table::text(v.value("constraint", "")), Table::text(v.value("phase", "")),
+               Table::figure(flight, base + "/time_s", 1),
+               Table::text(number_text(v.value("altitude_m", NAN) / 1e3, 2)),
+               Table::figure(flight, base + "/limit", 2)});
   }
   page.paragraph(phase == "ascent" ? "Path constraints crossed during the ascent (the first crossing of each):"
                                    : "Path constraints crossed during the return (the first crossing of each):");
@@ -132,13 +136,13 @@ void violation_rows(const nlohmann::json& flight, const std::string& source, con
 void flight_verdicts(Page& page, const nlohmann::json& f) {
   const auto& a = f.at("ascent");
   if (a.value("orbit_reached", false))
-    page.verdict(true, fmt::format("The ascent reaches the target orbit: {:.1f} x {:.1f} km, inclination {:.2f} deg.",
-                                   a.value("final_periapsis_altitude_m", NAN) / 1e3,
-                                   a.value("final_apoapsis_altitude_m", NAN) / 1e3,
-                                   a.value("final_inclination_deg", NAN)));
+    page.verdict(true,
+                 fmt::format("The ascent reaches the target orbit: {:.1f} x {:.1f} km, inclination {:.2f} deg.",
+                             a.value("final_periapsis_altitude_m", NAN) / 1e3,
+                             a.value("final_apoapsis_altitude_m", NAN) / 1e3, a.value("final_inclination_deg", NAN)));
   else
-    page.verdict(false, "The ascent does NOT reach the target orbit: " +
-                            a.value("reason", std::string("no reason given")));
+    page.verdict(false,
+                 "The ascent does NOT reach the target orbit: " + a.value("reason", std::string("no reason given")));
   if (!f.contains("descent")) return;
   const auto& d = f.at("descent");
   const auto distance = d.contains("landing_distance_m") && d.at("landing_distance_m").is_number()
@@ -245,7 +249,8 @@ void ground_track_plot(ReportBuilder& report, const std::vector<Phase>& phases, 
   track.y_column = "latitude_deg";
   track.series = phase_series(phases, "longitude_rad", 180 / kPi, "latitude_rad", 180 / kPi);
   if (std::isfinite(facts.site_latitude_deg))
-    track.series.push_back({"launch site", {facts.site_longitude_deg}, {facts.site_latitude_deg}, Series::Style::points, false});
+    track.series.push_back(
+        {"launch site", {facts.site_longitude_deg}, {facts.site_latitude_deg}, Series::Style::points, false});
   report.plot(track);
 }
 
@@ -254,7 +259,8 @@ void ground_track_plot(ReportBuilder& report, const std::vector<Phase>& phases, 
 void time_plots(ReportBuilder& report, const std::vector<Phase>& phases, const FlightFacts& facts, bool returns) {
   report.plot(time_plot(phases, "flight_altitude", "Altitude", "altitude_km", "altitude_m", 1e-3, "km"));
   report.plot(time_plot(phases, "flight_speed", "Speed relative to the ground", "speed_mps", "speed_mps", 1, "m/s"));
-  auto q = time_plot(phases, "flight_dynamic_pressure", "Dynamic pressure", "dynamic_pressure_kPa", "dynamic_pressure_Pa", 1e-3, "kPa");
+  auto q = time_plot(phases, "flight_dynamic_pressure", "Dynamic pressure", "dynamic_pressure_kPa",
+                     "dynamic_pressure_Pa", 1e-3, "kPa");
   q.y_from_zero = true;
   add_limit(q, facts.ascent.max_dynamic_pressure_Pa, 1e-3, "ascent", "kPa");
   if (returns) add_limit(q, facts.descent.max_dynamic_pressure_Pa, 1e-3, "return", "kPa");
@@ -262,7 +268,8 @@ void time_plots(ReportBuilder& report, const std::vector<Phase>& phases, const F
   auto mach = time_plot(phases, "flight_mach", "Mach number", "mach", "mach", 1, "-");
   mach.y_from_zero = true;
   report.plot(mach);
-  auto g = time_plot(phases, "flight_axial_acceleration", "Axial acceleration", "axial_acceleration_g", "axial_acceleration_g", 1, "g");
+  auto g = time_plot(phases, "flight_axial_acceleration", "Axial acceleration", "axial_acceleration_g",
+                     "axial_acceleration_g", 1, "g");
   g.y_from_zero = true;
   add_limit(g, facts.ascent.max_axial_acceleration_g, 1, "ascent", "g");
   if (returns) add_limit(g, facts.descent.max_axial_acceleration_g, 1, "return", "g");
@@ -283,8 +290,9 @@ void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
     ascent_tables(page, *in.flight, in.flight_source);
     if (in.flight->contains("descent")) return_tables(page, *in.flight, in.flight_source);
   } else {
-    page.verdict(false, "No flight.json in the folder: the design was not flown "
-                        "(a vehicle the models cannot build has no flight).");
+    page.verdict(false,
+                 "No flight.json in the folder: the design was not flown "
+                 "(a vehicle the models cannot build has no flight).");
   }
 
   const auto phases = read_phases(in.histories_dir);
@@ -301,7 +309,8 @@ void flight_section(ReportBuilder& report, const FlightSectionInputs& in) {
 
 void simulate_page(ReportBuilder& report) {
   const auto& dir = report.dir();
-  report.page().paragraph("The results folder of srlv simulate --out: the time histories of one flight of a fixed design.");
+  report.page().paragraph(
+      "The results folder of srlv simulate --out: the time histories of one flight of a fixed design.");
   flight_section(report, {dir, read_json(dir / "flight.json"), "flight.json", dir / "config.pbtxt"});
 }
 

@@ -14,7 +14,8 @@ namespace {
 
 // Printable on A4 and readable on a screen; no web fonts, no network.
 constexpr const char* kStyle = R"(
-body { font-family: sans-serif; max-width: 1000px; margin: 1.5em auto; padding: 0 1em; color: #1a1a1a; line-height: 1.4; }
+body { font-family: sans-serif; max-width: 1000px; margin: 1.5em auto; padding: 0 1em; color: #1a1a1a;
+       line-height: 1.4; }
 h1 { font-size: 1.6em; border-bottom: 2px solid #333; padding-bottom: .2em; }
 h2 { font-size: 1.3em; margin-top: 1.6em; border-bottom: 1px solid #aaa; }
 h3 { font-size: 1.1em; }
@@ -81,7 +82,8 @@ std::string number_text(double value, int decimals) {
   return fmt::format("{:.{}f}", value, decimals);
 }
 
-Table::Table(std::vector<std::string> header, std::string source) : header_(std::move(header)), source_(std::move(source)) {}
+Table::Table(std::vector<std::string> header, std::string source)
+    : header_(std::move(header)), source_(std::move(source)) {}
 
 Cell Table::text(std::string text) { return {std::move(text), {}, {}}; }
 Cell Table::link(std::string text, std::string href) { return {std::move(text), {}, std::move(href)}; }
@@ -101,7 +103,8 @@ Cell Table::yes_no(const nlohmann::json& document, const std::string& pointer) {
 void Table::add_row(std::vector<Cell> row) { rows_.push_back(std::move(row)); }
 
 std::string Table::html() const {
-  std::string out = source_.empty() ? "<table>\n<tr>" : fmt::format("<table data-source=\"{}\">\n<tr>", escape_html(source_));
+  std::string out =
+      source_.empty() ? "<table>\n<tr>" : fmt::format("<table data-source=\"{}\">\n<tr>", escape_html(source_));
   for (const auto& h : header_) out += "<th>" + escape_html(h) + "</th>";
   out += "</tr>\n";
   for (const auto& row : rows_) {
@@ -111,7 +114,8 @@ std::string Table::html() const {
       out += numeric ? "<td class=\"n\"" : "<td";
       if (!c.json_pointer.empty()) out += fmt::format(" data-json=\"{}\"", escape_html(c.json_pointer));
       out += '>';
-      out += c.href.empty() ? escape_html(c.text) : fmt::format("<a href=\"{}\">{}</a>", escape_html(c.href), escape_html(c.text));
+      out += c.href.empty() ? escape_html(c.text)
+                            : fmt::format("<a href=\"{}\">{}</a>", escape_html(c.href), escape_html(c.text));
       out += "</td>";
     }
     out += "</tr>\n";
@@ -135,12 +139,14 @@ void Page::figure(const RenderedPlot& plot) { body_ += figure_html(plot); }
 
 std::string figure_html(const RenderedPlot& plot) {
   if (plot.svg.empty()) {
-    return fmt::format("<p class=\"verdict bad\">Plot '{}' not drawn: {} (its data: <a href=\"{}\">{}</a>)</p>\n", escape_html(plot.title),
-                       escape_html(plot.problem), escape_html(plot.csv_href), escape_html(plot.csv_href));
+    return fmt::format("<p class=\"verdict bad\">Plot '{}' not drawn: {} (its data: <a href=\"{}\">{}</a>)</p>\n",
+                       escape_html(plot.title), escape_html(plot.problem), escape_html(plot.csv_href),
+                       escape_html(plot.csv_href));
   }
-  return fmt::format("<figure id=\"plot-{0}\"><img alt=\"{1}\" src=\"data:image/svg+xml;base64,{2}\">"
-                       "<figcaption>{1} (the data: <a href=\"{3}\">{3}</a>)</figcaption></figure>\n",
-                       escape_html(plot.name), escape_html(plot.title), base64(plot.svg), escape_html(plot.csv_href));
+  return fmt::format(
+      "<figure id=\"plot-{0}\"><img alt=\"{1}\" src=\"data:image/svg+xml;base64,{2}\">"
+      "<figcaption>{1} (the data: <a href=\"{3}\">{3}</a>)</figcaption></figure>\n",
+      escape_html(plot.name), escape_html(plot.title), base64(plot.svg), escape_html(plot.csv_href));
 }
 
 void Page::figures(const std::vector<RenderedPlot>& plots) {
@@ -150,9 +156,11 @@ void Page::figures(const std::vector<RenderedPlot>& plots) {
 void Page::raw_html(std::string html) { body_ += std::move(html); }
 
 std::string Page::html() const {
-  return fmt::format("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0}</title>\n<style>{1}</style>\n</head>\n"
-                     "<body>\n<h1>{0}</h1>\n{2}</body>\n</html>\n",
-                     escape_html(title_), kStyle, body_);
+  return fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta "
+      "charset=\"utf-8\">\n<title>{0}</title>\n<style>{1}</style>\n</head>\n"
+      "<body>\n<h1>{0}</h1>\n{2}</body>\n</html>\n",
+      escape_html(title_), kStyle, body_);
 }
 
 void write_text_file(const std::string& path, const std::string& text) {

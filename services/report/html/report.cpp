@@ -41,12 +41,14 @@ WrittenReport write_report(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(fmt::format("{}: not a directory", dir.string()));
   const auto kind = detect_folder_kind(dir);
   if (!kind)
-    throw InputError(fmt::format("{}: not a results folder of srlv optimize, study, sweep, sensitivity, montecarlo or simulate "
-                                 "(none of optimum.json, generations.csv, study.json, sweep.json, sensitivity.json, montecarlo.json, "
-                                 "flight.json, stage1_burn.csv)",
-                                 dir.string()));
+    throw InputError(fmt::format(
+        "{}: not a results folder of srlv optimize, study, sweep, sensitivity, montecarlo or simulate "
+        "(none of optimum.json, generations.csv, study.json, sweep.json, sensitivity.json, montecarlo.json, "
+        "flight.json, stage1_burn.csv)",
+        dir.string()));
   const std::string name = fs::absolute(dir).lexically_normal().filename().string();
-  ReportBuilder builder(dir, fmt::format("srlv {} report: {}", folder_kind_name(*kind), name.empty() ? dir.string() : name));
+  ReportBuilder builder(dir,
+                        fmt::format("srlv {} report: {}", folder_kind_name(*kind), name.empty() ? dir.string() : name));
   try {
     switch (*kind) {
       case FolderKind::campaign: campaign_page(builder); break;
@@ -57,7 +59,8 @@ WrittenReport write_report(const fs::path& dir) {
       case FolderKind::simulate: simulate_page(builder); break;
     }
   } catch (const nlohmann::json::exception& e) {  // JSON, but not of its command's contract (README)
-    throw InputError(fmt::format("{}: a {} folder whose JSON is not what srlv {} writes: {}", dir.string(), folder_kind_name(*kind),
+    throw InputError(fmt::format("{}: a {} folder whose JSON is not what srlv {} writes: {}", dir.string(),
+                                 folder_kind_name(*kind),
                                  *kind == FolderKind::campaign ? "optimize" : folder_kind_name(*kind), e.what()));
   }
   return {*kind, builder.write()};
@@ -109,16 +112,20 @@ std::string pointer_token(std::string_view key) {
   return out;
 }
 
-Table field_table(const nlohmann::json& document, const std::string& source, const std::string& prefix, const std::vector<FieldRow>& rows) {
+Table field_table(const nlohmann::json& document, const std::string& source, const std::string& prefix,
+                  const std::vector<FieldRow>& rows) {
   Table t({"quantity", "value"}, source);
   for (const auto& r : rows) {
     const std::string pointer = prefix + "/" + pointer_token(r.key);
     const nlohmann::json::json_pointer p(pointer);
     if (!document.contains(p)) continue;
     const auto& v = document.at(p);
-    if (v.is_boolean()) t.add_row({Table::text(r.label), Table::yes_no(document, pointer)});
-    else if (v.is_string()) t.add_row({Table::text(r.label), Table::text(v.get<std::string>())});
-    else t.add_row({Table::text(r.label), Table::figure(document, pointer, r.decimals)});
+    if (v.is_boolean())
+      t.add_row({Table::text(r.label), Table::yes_no(document, pointer)});
+    else if (v.is_string())
+      t.add_row({Table::text(r.label), Table::text(v.get<std::string>())});
+    else
+      t.add_row({Table::text(r.label), Table::figure(document, pointer, r.decimals)});
   }
   return t;
 }

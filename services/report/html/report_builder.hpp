@@ -39,7 +39,8 @@ struct FieldRow {
   std::string label, key;
   int decimals = 2;
 };
-Table field_table(const nlohmann::json& document, const std::string& source, const std::string& prefix, const std::vector<FieldRow>& rows);
+Table field_table(const nlohmann::json& document, const std::string& source, const std::string& prefix,
+                  const std::vector<FieldRow>& rows);
 
 // The page of one results folder and its plots (drawn when added).
 class ReportBuilder {
@@ -61,10 +62,10 @@ class ReportBuilder {
 // The kinds of folder and their pages (one function per kind; the flight section is shared by the
 // campaign and simulate pages).
 struct FlightSectionInputs {
-  fs::path histories_dir;                  // the phase CSVs (stage*_*.csv, descent_*.csv)
-  std::optional<nlohmann::json> flight;    // flight.json
-  std::string flight_source;               // its name relative to the report, for the tables
-  fs::path config_path;                    // the design flown (limits, site); empty: unknown
+  fs::path histories_dir;                // the phase CSVs (stage*_*.csv, descent_*.csv)
+  std::optional<nlohmann::json> flight;  // flight.json
+  std::string flight_source;             // its name relative to the report, for the tables
+  fs::path config_path;                  // the design flown (limits, site); empty: unknown
 };
 void flight_section(ReportBuilder& report, const FlightSectionInputs& inputs);
 

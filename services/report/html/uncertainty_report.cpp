@@ -13,17 +13,22 @@
 namespace srlv::report {
 namespace {
 
-double number_or_nan(const nlohmann::json& j, const char* key) { return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : NAN; }
+double number_or_nan(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : NAN;
+}
 
 }  // namespace
 
 void sensitivity_page(ReportBuilder& report) {
   auto& page = report.page();
   const auto s = read_json(report.dir() / "sensitivity.json").value();
-  page.paragraph("The results folder of srlv sensitivity: each parameter moved by + and - its change with everything else nominal, the design "
-                 "re-evaluated (vehicle, flight, cost).");
+  page.paragraph(
+      "The results folder of srlv sensitivity: each parameter moved by + and - its change with everything else "
+      "nominal, the design "
+      "re-evaluated (vehicle, flight, cost).");
   page.heading("Nominal design");
-  page.table(field_table(s, "sensitivity.json", "/nominal", {{"GTOW [kg]", "gtow_kg", 1}, {"price per flight [k]", "price_per_flight", 1}}));
+  page.table(field_table(s, "sensitivity.json", "/nominal",
+                         {{"GTOW [kg]", "gtow_kg", 1}, {"price per flight [k]", "price_per_flight", 1}}));
   const auto rows = s.value("rows", nlohmann::json::array());
   page.heading("One at a time");
   if (rows.empty()) {
@@ -32,18 +37,23 @@ void sensitivity_page(ReportBuilder& report) {
     std::vector<std::string> broken;
     for (const auto& r : rows)
       if (!r.value("orbit_reached", true) || !r.value("landed", true))
-        broken.push_back(fmt::format("{} {:+g}: {}", r.value("parameter", "?"), number_or_nan(r, "change"),
-                                     !r.value("orbit_reached", true) ? "no longer reaches the orbit" : "no longer lands"));
+        broken.push_back(
+            fmt::format("{} {:+g}: {}", r.value("parameter", "?"), number_or_nan(r, "change"),
+                        !r.value("orbit_reached", true) ? "no longer reaches the orbit" : "no longer lands"));
     std::string text;
     for (const auto& b : broken) text += (text.empty() ? "" : "; ") + b;
-    page.verdict(broken.empty(), broken.empty() ? "Every changed design still reaches the orbit and lands." : "Changed designs that fail: " + text + ".");
-    Table t({"parameter", "change", "relative", "GTOW [kg]", "price per flight [k]", "GTOW change [%]", "price change [%]", "orbit reached", "landed"},
+    page.verdict(broken.empty(), broken.empty() ? "Every changed design still reaches the orbit and lands."
+                                                : "Changed designs that fail: " + text + ".");
+    Table t({"parameter", "change", "relative", "GTOW [kg]", "price per flight [k]", "GTOW change [%]",
+             "price change [%]", "orbit reached", "landed"},
             "sensitivity.json");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const std::string at = fmt::format("/rows/{}", k);
-      t.add_row({Table::text(rows[k].value("parameter", "?")), Table::figure(s, at + "/change", 4), Table::yes_no(s, at + "/relative"),
-                 Table::figure(s, at + "/gtow_kg", 1), Table::figure(s, at + "/price_per_flight", 1), Table::figure(s, at + "/gtow_change_pct", 3),
-                 Table::figure(s, at + "/price_change_pct", 3), Table::yes_no(s, at + "/orbit_reached"), Table::yes_no(s, at + "/landed")});
+      t.add_row({Table::text(rows[k].value("parameter", "?")), Table::figure(s, at + "/change", 4),
+                 Table::yes_no(s, at + "/relative"), Table::figure(s, at + "/gtow_kg", 1),
+                 Table::figure(s, at + "/price_per_flight", 1), Table::figure(s, at + "/gtow_change_pct", 3),
+                 Table::figure(s, at + "/price_change_pct", 3), Table::yes_no(s, at + "/orbit_reached"),
+                 Table::yes_no(s, at + "/landed")});
     }
     page.table(t);
     // The tornado: one bar per parameter and sign, the widest swing on top.
@@ -71,8 +81,8 @@ void sensitivity_page(ReportBuilder& report) {
         const double v = number_or_nan(r, "price_change_pct");
         if (!std::isfinite(v)) continue;
         auto& b = number_or_nan(r, "change") >= 0 ? up : down;
-        b.add(fmt::format("{} {:+g}", order[k].first, number_or_nan(r, "change")), v, std::min(0.0, v), std::max(0.0, v), static_cast<double>(k) - 0.35,
-              static_cast<double>(k) + 0.35);
+        b.add(fmt::format("{} {:+g}", order[k].first, number_or_nan(r, "change")), v, std::min(0.0, v),
+              std::max(0.0, v), static_cast<double>(k) - 0.35, static_cast<double>(k) + 0.35);
       }
     }
     p.boxes = {up, down};
@@ -80,7 +90,8 @@ void sensitivity_page(ReportBuilder& report) {
   }
   if (s.contains("cer_bounds")) {
     page.heading("Cost estimating relations at their standard errors (Eq. 8.1-8.2)");
-    for (const auto& [which, title] : std::vector<std::pair<std::string, std::string>>{{"engines", "the engines' CERs alone"}, {"all", "every CER at once"}}) {
+    for (const auto& [which, title] : std::vector<std::pair<std::string, std::string>>{
+             {"engines", "the engines' CERs alone"}, {"all", "every CER at once"}}) {
       const std::string at = "/cer_bounds/" + which;
       if (!s.contains(nlohmann::json::json_pointer(at))) continue;
       page.subheading("Bounds with " + title);
@@ -91,8 +102,10 @@ void sensitivity_page(ReportBuilder& report) {
                              {"price per flight at the high bound [k]", "price_high", 1}});
       const auto& stages = s.at(nlohmann::json::json_pointer(at)).value("stages", nlohmann::json::array());
       for (std::size_t k = 0; k < stages.size(); ++k) {
-        t.add_row({Table::text(fmt::format("stage {} TFU, low bound [%]", k + 1)), Table::figure(s, fmt::format("{}/stages/{}/tfu_low_pct", at, k), 2)});
-        t.add_row({Table::text(fmt::format("stage {} TFU, high bound [%]", k + 1)), Table::figure(s, fmt::format("{}/stages/{}/tfu_high_pct", at, k), 2)});
+        t.add_row({Table::text(fmt::format("stage {} TFU, low bound [%]", k + 1)),
+                   Table::figure(s, fmt::format("{}/stages/{}/tfu_low_pct", at, k), 2)});
+        t.add_row({Table::text(fmt::format("stage {} TFU, high bound [%]", k + 1)),
+                   Table::figure(s, fmt::format("{}/stages/{}/tfu_high_pct", at, k), 2)});
       }
       page.table(t);
     }
@@ -103,20 +116,27 @@ void montecarlo_page(ReportBuilder& report) {
   auto& page = report.page();
   const auto& dir = report.dir();
   const auto m = read_json(dir / "montecarlo.json").value();
-  page.paragraph("The results folder of srlv montecarlo: the sensitivity block's parameters sampled, every sample evaluated.");
+  page.paragraph(
+      "The results folder of srlv montecarlo: the sensitivity block's parameters sampled, every sample evaluated.");
   page.heading("Statistics");
   page.table(field_table(m, "montecarlo.json", "",
-                         {{"samples", "samples", 0}, {"seed", "seed", 0}, {"share reaching the orbit", "orbit_share", 4}, {"share landing", "landed_share", 4}}));
+                         {{"samples", "samples", 0},
+                          {"seed", "seed", 0},
+                          {"share reaching the orbit", "orbit_share", 4},
+                          {"share landing", "landed_share", 4}}));
   Table stats({"quantity", "nominal", "mean", "standard deviation", "5 %", "50 %", "95 %"}, "montecarlo.json");
-  for (const auto& [key, label] : std::vector<std::pair<std::string, std::string>>{{"price_per_flight", "price per flight [k]"}, {"gtow_kg", "GTOW [kg]"}}) {
+  for (const auto& [key, label] : std::vector<std::pair<std::string, std::string>>{
+           {"price_per_flight", "price per flight [k]"}, {"gtow_kg", "GTOW [kg]"}}) {
     if (!m.contains(key)) continue;
     std::vector<Cell> row{Table::text(label)};
-    for (const char* f : {"nominal", "mean", "sd", "p5", "p50", "p95"}) row.push_back(Table::figure(m, "/" + key + "/" + f, 1));
+    for (const char* f : {"nominal", "mean", "sd", "p5", "p50", "p95"})
+      row.push_back(Table::figure(m, "/" + key + "/" + f, 1));
     stats.add_row(std::move(row));
   }
   page.table(stats);
   const double share = number_or_nan(m, "orbit_share");
-  if (std::isfinite(share) && share < 1) page.verdict(false, fmt::format("{:.1f} % of the samples do not reach the orbit.", 100 * (1 - share)));
+  if (std::isfinite(share) && share < 1)
+    page.verdict(false, fmt::format("{:.1f} % of the samples do not reach the orbit.", 100 * (1 - share)));
   // The samples: the command's CSV, one row per sample.
   std::optional<CsvTable> samples;
   for (const char* name : {"samples.csv", "montecarlo.csv"})
@@ -138,7 +158,8 @@ void montecarlo_page(ReportBuilder& report) {
     return;
   }
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  const int bins = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(values.size()))), 5, 60);  // the square-root rule
+  const int bins =
+      std::clamp(static_cast<int>(std::sqrt(static_cast<double>(values.size()))), 5, 60);  // the square-root rule
   const double width = (*hi - *lo) / bins > 0 ? (*hi - *lo) / bins : 1.0;
   std::vector<int> counts(bins, 0);
   for (double v : values) counts[std::min(bins - 1, static_cast<int>((v - *lo) / width))] += 1;
@@ -164,7 +185,8 @@ void montecarlo_page(ReportBuilder& report) {
     for (int k = 0; k <= 200; ++k) {
       const double x = *lo - width + (*hi - *lo + 2 * width) * k / 200.0;
       normal.x.push_back(x);
-      normal.y.push_back(n * width * std::exp(-0.5 * (x - mean) * (x - mean) / (sd * sd)) / (sd * std::sqrt(2 * 3.14159265358979323846)));
+      normal.y.push_back(n * width * std::exp(-0.5 * (x - mean) * (x - mean) / (sd * sd)) /
+                         (sd * std::sqrt(2 * 3.14159265358979323846)));
     }
     h.series.push_back(std::move(normal));
   }

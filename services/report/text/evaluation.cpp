@@ -15,13 +15,21 @@ PricedOrInfeasible price_design(const config::Document& doc) {
   const auto& models = inputs.models;
   const auto& design = inputs.design.vehicle;
   auto other = models.cost;
-  other.convention = models.cost.convention == CostConvention::thesis ? CostConvention::corrected : CostConvention::thesis;
-  PricedDesign out{design, *priced.vehicle, models.cost, *priced.cost, models.money, std::nullopt,
-                   price_vehicle(*priced.vehicle, other, models.cers, models.propellants), vehicle_warnings(design)};
+  other.convention =
+      models.cost.convention == CostConvention::thesis ? CostConvention::corrected : CostConvention::thesis;
+  PricedDesign out{design,
+                   *priced.vehicle,
+                   models.cost,
+                   *priced.cost,
+                   models.money,
+                   std::nullopt,
+                   price_vehicle(*priced.vehicle, other, models.cers, models.propellants),
+                   vehicle_warnings(design)};
   if (design.reuse.mode != ReuseMode::expendable) {
     auto twin = inputs.design;
     twin.vehicle = expendable_twin(design);
-    if (const auto twin_priced = problem::evaluate(models, twin, price_only); twin_priced.built()) out.expendable_twin_cost = twin_priced.cost;
+    if (const auto twin_priced = problem::evaluate(models, twin, price_only); twin_priced.built())
+      out.expendable_twin_cost = twin_priced.cost;
   }
   return {std::move(out), {}};
 }

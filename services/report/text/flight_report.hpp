@@ -16,8 +16,10 @@ std::string flight_text(const FlightResult& flight);
 
 // Reads, builds and flies the design of a config; with `out_dir`, writes the time histories there.
 // Bad input throws ConfigError; a design the models cannot build returns nothing (and the reason).
-std::optional<FlightResult> fly_config(const std::string& config_path, const std::string& out_dir, std::string* infeasible_reason);
+std::optional<FlightResult> fly_config(const std::string& config_path, const std::string& out_dir,
+                                       std::string* infeasible_reason);
 // The same, of a config already read.
-std::optional<FlightResult> fly_design(const config::Document& doc, const std::string& out_dir, std::string* infeasible_reason);
+std::optional<FlightResult> fly_design(const config::Document& doc, const std::string& out_dir,
+                                       std::string* infeasible_reason);
 
 }  // namespace srlv::report

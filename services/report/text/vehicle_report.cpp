@@ -9,7 +9,6 @@
 namespace srlv::report {
 namespace {
 
-
 const char* kind_name(StageKind k) { return k == StageKind::solid ? "SOLID" : "LIQUID"; }
 
 // A nozzle whose flow separates at sea level (Summerfield's criterion, thrust_at_ambient with its
@@ -20,7 +19,9 @@ bool operable_at_sea_level(const Stage& s) {
   const auto sea_level = thrust_at_ambient(s.engine, kSeaLevelPressure_Pa);
   return !sea_level.separated && sea_level.thrust_N > 0;
 }
-nlohmann::json at_sea_level(const Stage& s, double value) { return operable_at_sea_level(s) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+nlohmann::json at_sea_level(const Stage& s, double value) {
+  return operable_at_sea_level(s) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -78,31 +79,45 @@ std::string vehicle_text(const PricedDesign& priced) {
     t.add_row(cells);
   };
   std::vector<std::string> kinds{"kind"};
-  for (const auto& s : v.stages) kinds.push_back(fmt::format("{} {} x{}", kind_name(s.design.kind), s.design.propellant, s.design.engines));
+  for (const auto& s : v.stages)
+    kinds.push_back(fmt::format("{} {} x{}", kind_name(s.design.kind), s.design.propellant, s.design.engines));
   t.add_row(kinds);
-  row("vacuum thrust [kN]", [](const Stage& s) { return s.thrust_vac_N / 1e3; }, 1);
+  row(
+      "vacuum thrust [kN]", [](const Stage& s) { return s.thrust_vac_N / 1e3; }, 1);
   const auto sea_level_row = [&](const std::string& label, auto value_of) {
     std::vector<std::string> cells{label};
-    for (const auto& s : v.stages) cells.push_back(operable_at_sea_level(s) ? fixed(value_of(s), 1) : "not operable at sea level");
+    for (const auto& s : v.stages)
+      cells.push_back(operable_at_sea_level(s) ? fixed(value_of(s), 1) : "not operable at sea level");
     t.add_row(cells);
   };
   sea_level_row("sea-level thrust [kN]", [](const Stage& s) { return s.thrust_N(kSeaLevelPressure_Pa) / 1e3; });
-  row("vacuum Isp [s]", [](const Stage& s) { return s.engine.isp_vac_s; }, 1);
+  row(
+      "vacuum Isp [s]", [](const Stage& s) { return s.engine.isp_vac_s; }, 1);
   sea_level_row("sea-level Isp [s]", [](const Stage& s) { return s.engine.isp_s(kSeaLevelPressure_Pa); });
-  row("mass flow [kg/s]", [](const Stage& s) { return s.mass_flow_kgps; }, 1);
-  row("expansion ratio [-]", [](const Stage& s) { return s.engine.expansion_ratio; }, 1);
-  row("propellant [kg]", [](const Stage& s) { return s.propellant_mass_kg; }, 0);
-  row("  reserved for return [kg]", [](const Stage& s) { return s.reserved_propellant_kg; }, 0);
-  row("inert mass [kg]", [](const Stage& s) { return s.inert_mass_kg(); }, 0);
+  row(
+      "mass flow [kg/s]", [](const Stage& s) { return s.mass_flow_kgps; }, 1);
+  row(
+      "expansion ratio [-]", [](const Stage& s) { return s.engine.expansion_ratio; }, 1);
+  row(
+      "propellant [kg]", [](const Stage& s) { return s.propellant_mass_kg; }, 0);
+  row(
+      "  reserved for return [kg]", [](const Stage& s) { return s.reserved_propellant_kg; }, 0);
+  row(
+      "inert mass [kg]", [](const Stage& s) { return s.inert_mass_kg(); }, 0);
   for (std::size_t i = 0; i < kElementCount; ++i) {
     const auto e = static_cast<Element>(i);
     bool any = false;
     for (const auto& s : v.stages) any = any || s.masses[e] > 0;
-    if (any) row(fmt::format("  {} [kg]", element_name(e)), [e](const Stage& s) { return s.masses[e]; }, 0);
+    if (any)
+      row(
+          fmt::format("  {} [kg]", element_name(e)), [e](const Stage& s) { return s.masses[e]; }, 0);
   }
-  row("length [m]", [](const Stage& s) { return s.length_m(); }, 2);
-  row("  interstage / equipment bay [m]", [](const Stage& s) { return s.interstage_length_m; }, 2);
-  row("diameter [m]", [](const Stage& s) { return s.design.diameter_m; }, 2);
+  row(
+      "length [m]", [](const Stage& s) { return s.length_m(); }, 2);
+  row(
+      "  interstage / equipment bay [m]", [](const Stage& s) { return s.interstage_length_m; }, 2);
+  row(
+      "diameter [m]", [](const Stage& s) { return s.design.diameter_m; }, 2);
   std::vector<std::string> tfu{fmt::format("flight unit cost [{}]", priced.money.unit())};
   for (const auto& sc : priced.cost.stages) tfu.push_back(fixed(priced.money.from_keur2015(sc.tfu.value), 0));
   t.add_row(tfu);

@@ -43,7 +43,8 @@ TEST(Aerodynamics, ZeroLiftDragOfALauncherBody) {
   EXPECT_LT(c.axial, 0.55);
   EXPECT_NEAR(c.lift, 0.0, 1e-12);
   const double eps = std::atan(3.66 / 20);
-  EXPECT_NEAR(cone_wave_drag(2.0, eps), 2.1 * std::sin(eps) * std::sin(eps) + 0.5 * std::sin(eps) / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(cone_wave_drag(2.0, eps), 2.1 * std::sin(eps) * std::sin(eps) + 0.5 * std::sin(eps) / std::sqrt(3.0),
+              1e-12);
 }
 
 TEST(Aerodynamics, NormalForceSlopeIsTwoPerRadian) {
@@ -68,8 +69,9 @@ TEST(Aerodynamics, BaseFirstAndRetroPropulsion) {
   const auto off = aerodynamic_coefficients(stage, {.mach = 2, .reynolds_per_m = 1e6, .angle_of_attack_rad = kPi});
   EXPECT_NEAR(off.drag, flat_face_drag(2) + base_drag(2), 1e-12);
   EXPECT_NEAR(off.lift, 0, 1e-12);
-  const auto on = aerodynamic_coefficients(stage, {.mach = 2, .reynolds_per_m = 1e6, .angle_of_attack_rad = kPi, .thrusting = true,
-                                                   .thrust_coefficient = 5});
+  const auto on = aerodynamic_coefficients(
+      stage,
+      {.mach = 2, .reynolds_per_m = 1e6, .angle_of_attack_rad = kPi, .thrusting = true, .thrust_coefficient = 5});
   EXPECT_NEAR(on.drag, 0.05 * off.drag, 1e-12);
 }
 

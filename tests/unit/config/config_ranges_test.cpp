@@ -21,8 +21,9 @@ using google::protobuf::FieldDescriptor;
 
 bool numeric(const FieldDescriptor& f) {
   const auto t = f.cpp_type();
-  return t == FieldDescriptor::CPPTYPE_DOUBLE || t == FieldDescriptor::CPPTYPE_FLOAT || t == FieldDescriptor::CPPTYPE_INT32 ||
-         t == FieldDescriptor::CPPTYPE_INT64 || t == FieldDescriptor::CPPTYPE_UINT32 || t == FieldDescriptor::CPPTYPE_UINT64;
+  return t == FieldDescriptor::CPPTYPE_DOUBLE || t == FieldDescriptor::CPPTYPE_FLOAT ||
+         t == FieldDescriptor::CPPTYPE_INT32 || t == FieldDescriptor::CPPTYPE_INT64 ||
+         t == FieldDescriptor::CPPTYPE_UINT32 || t == FieldDescriptor::CPPTYPE_UINT64;
 }
 
 bool integer(const FieldDescriptor& f) {  // a Parameter holds doubles
@@ -65,9 +66,12 @@ std::vector<const FieldDescriptor*> numeric_fields() {
     if (!seen.insert(type).second) continue;
     for (int k = 0; k < type->field_count(); ++k) {
       const FieldDescriptor* f = type->field(k);
-      if (f->message_type() == Parameter::descriptor()) out.push_back(f);  // a design variable: its holder's range
-      else if (f->message_type()) stack.push_back(f->message_type());
-      else if (numeric(*f)) out.push_back(f);
+      if (f->message_type() == Parameter::descriptor())
+        out.push_back(f);  // a design variable: its holder's range
+      else if (f->message_type())
+        stack.push_back(f->message_type());
+      else if (numeric(*f))
+        out.push_back(f);
     }
   }
   return out;
@@ -76,7 +80,8 @@ std::vector<const FieldDescriptor*> numeric_fields() {
 TEST(ConfigRanges, EveryNumericFieldHasADocumentedRange) {
   for (const FieldDescriptor* f : numeric_fields()) {
     const FieldRange* r = find_range(*f);
-    ASSERT_NE(r, nullptr) << f->containing_type()->name() << "." << f->name() << " has no range in common/config/src/ranges.cpp";
+    ASSERT_NE(r, nullptr) << f->containing_type()->name() << "." << f->name()
+                          << " has no range in common/config/src/ranges.cpp";
     EXPECT_TRUE(std::isfinite(r->min) && std::isfinite(r->max) && r->min < r->max) << r->field;
     EXPECT_FALSE(r->why.empty()) << r->field;
   }
@@ -159,7 +164,9 @@ TEST(ConfigRanges, EveryBoundIsCheckedAtTheFieldsLine) {
 // The bounds of physical quantities: a latitude is in [-90, 90] deg, an inclination in [0, 180] deg,
 // a closed orbit has e < 1, a fraction of thrust is in (0, 1].
 TEST(ConfigRanges, PhysicalBounds) {
-  const auto site = [](const std::string& lat) { return "mission {\n  launch_site {\n    latitude_deg: " + lat + "\n  }\n}\n"; };
+  const auto site = [](const std::string& lat) {
+    return "mission {\n  launch_site {\n    latitude_deg: " + lat + "\n  }\n}\n";
+  };
   EXPECT_FALSE(failure_of(site("90")));
   EXPECT_FALSE(failure_of(site("-90")));
   for (const char* bad : {"nan", "-nan", "90.0001", "-91", "inf"}) {
@@ -194,10 +201,10 @@ TEST(ConfigRanges, ValuesThatOverflowedAreRefused) {
 // A repeated message and a repeated Parameter: the error names the element and its line.
 TEST(ConfigRanges, RepeatedFieldsNameTheirElement) {
   const std::string text =
-      "stage { engines: 9 }\n"                                      // 1
-      "stage {\n"                                                   // 2
-      "  pitch_deg { value: 80 }\n"                                 // 3
-      "  pitch_deg { value: nan }\n"                                // 4
+      "stage { engines: 9 }\n"        // 1
+      "stage {\n"                     // 2
+      "  pitch_deg { value: 80 }\n"   // 3
+      "  pitch_deg { value: nan }\n"  // 4
       "}\n";
   const auto f = failure_of(text);
   ASSERT_TRUE(f);
@@ -207,7 +214,9 @@ TEST(ConfigRanges, RepeatedFieldsNameTheirElement) {
   ASSERT_TRUE(g);
   EXPECT_EQ(g->line, 3);
   EXPECT_EQ(g->field, "stage[2].engines");
-  const auto h = failure_of("cost {\n propellant_price { propellant: LOX_RP1 fuel_eur_per_kg: 1 }\n propellant_price {\n oxidizer_eur_per_kg: -1 }\n}\n");
+  const auto h = failure_of(
+      "cost {\n propellant_price { propellant: LOX_RP1 fuel_eur_per_kg: 1 }\n propellant_price {\n "
+      "oxidizer_eur_per_kg: -1 }\n}\n");
   ASSERT_TRUE(h);
   EXPECT_EQ(h->line, 4);
   EXPECT_EQ(h->field, "cost.propellant_price[2].oxidizer_eur_per_kg");

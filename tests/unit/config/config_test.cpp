@@ -13,24 +13,24 @@ namespace {
 
 // Line numbers of this text matter: the tests below point at them.
 const std::string kBase =
-    "mission { payload_mass_kg: 500 }\n"                                  // 1
-    "stage {\n"                                                           // 2
-    "  kind: LIQUID propellant: LOX_RP1 engines: 9\n"                     // 3
-    "  chamber_pressure_bar { value: 100 }\n"                             // 4
-    "  exit_pressure_bar { value: 0.8 }\n"                                // 5
-    "  stage_diameter_m { value: 1.8 }\n"                                 // 6
-    "  exit_diameter_m { value: 0.45 }\n"                                 // 7
-    "  burn_time_s { value: 160 }\n"                                      // 8
-    "  mixture_ratio { value: 2.4 }\n"                                    // 9
-    "}\n"                                                                 // 10
-    "stage {\n"                                                           // 11
-    "  kind: LIQUID propellant: LOX_RP1\n"                                // 12
-    "  chamber_pressure_bar { value: 100 }\n"                             // 13
-    "  exit_pressure_bar { value: 0.05 }\n"                               // 14
-    "  exit_diameter_m { value: 1.2 }\n"                                  // 15
-    "  burn_time_s { value: 300 }\n"                                      // 16
-    "  mixture_ratio { value: 2.4 }\n"                                    // 17
-    "}\n";                                                                // 18
+    "mission { payload_mass_kg: 500 }\n"               // 1
+    "stage {\n"                                        // 2
+    "  kind: LIQUID propellant: LOX_RP1 engines: 9\n"  // 3
+    "  chamber_pressure_bar { value: 100 }\n"          // 4
+    "  exit_pressure_bar { value: 0.8 }\n"             // 5
+    "  stage_diameter_m { value: 1.8 }\n"              // 6
+    "  exit_diameter_m { value: 0.45 }\n"              // 7
+    "  burn_time_s { value: 160 }\n"                   // 8
+    "  mixture_ratio { value: 2.4 }\n"                 // 9
+    "}\n"                                              // 10
+    "stage {\n"                                        // 11
+    "  kind: LIQUID propellant: LOX_RP1\n"             // 12
+    "  chamber_pressure_bar { value: 100 }\n"          // 13
+    "  exit_pressure_bar { value: 0.05 }\n"            // 14
+    "  exit_diameter_m { value: 1.2 }\n"               // 15
+    "  burn_time_s { value: 300 }\n"                   // 16
+    "  mixture_ratio { value: 2.4 }\n"                 // 17
+    "}\n";                                             // 18
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -64,13 +64,14 @@ TEST(Config, TheBaseDesignReads) {
   const auto doc = Document::parse(kBase, "design.pbtxt");
   const auto design = read_vehicle_design(*doc, catalog);
   ASSERT_EQ(design.stages.size(), 2u);
-  EXPECT_DOUBLE_EQ(design.stages[0].chamber_pressure_Pa, 100e5);   // bar -> Pa at the edge
-  EXPECT_DOUBLE_EQ(design.stages[1].diameter_m, 1.8);              // inherited from the stage below
+  EXPECT_DOUBLE_EQ(design.stages[0].chamber_pressure_Pa, 100e5);  // bar -> Pa at the edge
+  EXPECT_DOUBLE_EQ(design.stages[1].diameter_m, 1.8);             // inherited from the stage below
   EXPECT_EQ(design.stages[0].engines, 9);
 }
 
 TEST(Config, UnknownField) {
-  const auto f = failure_of(replace(kBase, "  burn_time_s { value: 160 }\n", "  burn_time_s { value: 160 }\n  thrust_kN: 5\n"));
+  const auto f =
+      failure_of(replace(kBase, "  burn_time_s { value: 160 }\n", "  burn_time_s { value: 160 }\n  thrust_kN: 5\n"));
   EXPECT_EQ(f.line, 9);
   EXPECT_EQ(f.field, "thrust_kN");
 }
@@ -105,7 +106,8 @@ TEST(Config, NozzlesMustPackWithinTheStage) {
 TEST(Config, BottomStageNozzleMayBeWiderThanTheStage) {
   // The Pegasus XL's Orion 50S XL: a 1.422 m exit on a 1.275 m stage. One engine on the bottom stage:
   // legal, a warning for the report.
-  const auto text = replace(replace(kBase, "engines: 9", "engines: 1"), "exit_diameter_m { value: 0.45 }", "exit_diameter_m { value: 1.9 }");
+  const auto text = replace(replace(kBase, "engines: 9", "engines: 1"), "exit_diameter_m { value: 0.45 }",
+                            "exit_diameter_m { value: 1.9 }");
   const auto doc = Document::parse(text, "design.pbtxt");
   const auto design = read_vehicle_design(*doc, PropellantCatalog::builtin());
   ASSERT_EQ(vehicle_warnings(design).size(), 1U);
@@ -126,7 +128,8 @@ TEST(Config, MixtureRatioOutsideThePropellantData) {
 }
 
 TEST(Config, ChamberPressureOutsideThePropellantData) {
-  const auto f = failure_of(replace(kBase, "chamber_pressure_bar { value: 100 }", "chamber_pressure_bar { value: 350 }"));
+  const auto f =
+      failure_of(replace(kBase, "chamber_pressure_bar { value: 100 }", "chamber_pressure_bar { value: 350 }"));
   EXPECT_EQ(f.line, 4);
 }
 
@@ -172,7 +175,8 @@ Failure cost_failure_of(const std::string& cost_block) {
 }
 
 TEST(CostConfig, DefaultsAndOverrides) {
-  const auto doc = Document::parse(kBase + "cost { launches_per_year: 12 transcost { f1: 1.1 } currency: \"EUR\" year: 2020 }\n", "d.pbtxt");
+  const auto doc = Document::parse(
+      kBase + "cost { launches_per_year: 12 transcost { f1: 1.1 } currency: \"EUR\" year: 2020 }\n", "d.pbtxt");
   const auto p = read_cost_parameters(*doc);
   EXPECT_EQ(p.launches_per_year, 12);
   EXPECT_EQ(p.total_launches, 100);
@@ -205,11 +209,14 @@ TEST(CostConfig, Convention) {
 
 // kBase with a launch site and a target orbit block in its mission, which starts on line 2.
 FlightInputs flight_of(const std::string& orbit_block) {
-  const auto text = replace(kBase, "mission { payload_mass_kg: 500 }\n",
-                            "mission { payload_mass_kg: 500 launch_site { latitude_deg: 28.6 } launch_azimuth_deg: 90\n" + orbit_block + " }\n");
+  const auto text =
+      replace(kBase, "mission { payload_mass_kg: 500 }\n",
+              "mission { payload_mass_kg: 500 launch_site { latitude_deg: 28.6 } launch_azimuth_deg: 90\n" +
+                  orbit_block + " }\n");
   std::string with_pitch = text;  // one pitch point per stage, on the lines of their mixture ratios
   const std::string ratio = "mixture_ratio { value: 2.4 }", pitch = "pitch_deg { value: 80 } ";
-  for (auto at = with_pitch.find(ratio); at != std::string::npos; at = with_pitch.find(ratio, at + pitch.size() + ratio.size()))
+  for (auto at = with_pitch.find(ratio); at != std::string::npos;
+       at = with_pitch.find(ratio, at + pitch.size() + ratio.size()))
     with_pitch.insert(at, pitch);
   const auto doc = Document::parse(with_pitch, "design.pbtxt");
   return read_flight_inputs(*doc, read_vehicle_design(*doc, PropellantCatalog::builtin()));
@@ -223,7 +230,8 @@ TEST(FlightConfig, TargetOrbitCriterionAndCutoff) {
   EXPECT_EQ(defaults.mission.cutoff, UpperStageCutoff::target_energy);
   EXPECT_DOUBLE_EQ(defaults.mission.altitude_tolerance, 0.03);  // REQ-TR-001
   const auto thesis = flight_of(
-      "target_orbit { altitude_m: 650000 criterion: THESIS altitude_tolerance: 0.05 inclination_tolerance_deg: 2 cutoff: BURNOUT }");
+      "target_orbit { altitude_m: 650000 criterion: THESIS altitude_tolerance: 0.05 inclination_tolerance_deg: 2 "
+      "cutoff: BURNOUT }");
   EXPECT_EQ(thesis.mission.criterion, OrbitCriterion::thesis);
   EXPECT_EQ(thesis.mission.cutoff, UpperStageCutoff::burnout);
   EXPECT_DOUBLE_EQ(thesis.mission.altitude_tolerance, 0.05);
@@ -231,8 +239,8 @@ TEST(FlightConfig, TargetOrbitCriterionAndCutoff) {
 }
 
 TEST(FlightConfig, BadTargetOrbitNamesItsLine) {
-  for (const std::string bad : {"altitude_tolerance: 0", "altitude_tolerance: 1.5", "max_eccentricity: 1", "inclination_deg: 200",
-                                "inclination_tolerance_deg: -1"}) {
+  for (const std::string bad : {"altitude_tolerance: 0", "altitude_tolerance: 1.5", "max_eccentricity: 1",
+                                "inclination_deg: 200", "inclination_tolerance_deg: -1"}) {
     try {
       flight_of("target_orbit { altitude_m: 650000\n" + bad + " }");
       ADD_FAILURE() << bad << ": no ConfigError";

@@ -33,11 +33,12 @@ struct Recorder {
   std::size_t answered = 0;  // the assignments answered so far (serve)
   ChunkLink link() {
     return {.matched = [this](const std::string& id) { return !unmatched.count(id); },
-            .publish = [this](const wire::AssignmentMessage& m) {
-              if (blocked.count(m.evaluator)) return false;
-              sent.push_back(m);
-              return true;
-            }};
+            .publish =
+                [this](const wire::AssignmentMessage& m) {
+                  if (blocked.count(m.evaluator)) return false;
+                  sent.push_back(m);
+                  return true;
+                }};
   }
 };
 
@@ -48,8 +49,13 @@ std::vector<optim::Vector> candidates(std::size_t n) {
 }
 
 BatchTerms terms(std::uint64_t batch = 1) {
-  return {.campaign = kCampaign, .batch = batch, .problem_hash = kHash, .owner = kOwner, .objectives = 1,
-          .result_deadline = 10s, .evaluator_wait = 60s};
+  return {.campaign = kCampaign,
+          .batch = batch,
+          .problem_hash = kHash,
+          .owner = kOwner,
+          .objectives = 1,
+          .result_deadline = 10s,
+          .evaluator_wait = 60s};
 }
 
 // What an honest evaluator answers: every candidate of the chunk, each taking `seconds`.

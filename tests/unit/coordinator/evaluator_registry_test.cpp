@@ -136,7 +136,7 @@ TEST(EvaluatorRegistry, RecoversToHalfThenFullCapacity) {
   EXPECT_TRUE(r.recover("b"));
   EXPECT_EQ(r.live().at("a").weight, 2u);  // 5 / 2
   EXPECT_EQ(r.live().at("b").weight, 1u);  // at least 1
-  r.end_batch();  // recovered in this batch: still half
+  r.end_batch();                           // recovered in this batch: still half
   EXPECT_EQ(r.live().at("a").weight, 2u);
   r.begin_batch(6);
   r.end_batch();  // a batch in time

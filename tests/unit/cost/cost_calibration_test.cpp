@@ -46,20 +46,26 @@ CostParameters chapter7(CostConvention convention) {
 // LOX/RP-1 data. It is under 1 % of the operations.
 double propellant_keur2015(const Design& d) {
   const auto& rp1 = PropellantCatalog::builtin().get("LOX_RP1");
-  return propellant_keur(0.92 * (d.gtow_kg - d.payload_kg), 2.4, rp1.fuel_price_eur_per_kg, rp1.oxidizer_price_eur_per_kg);
+  return propellant_keur(0.92 * (d.gtow_kg - d.payload_kg), 2.4, rp1.fuel_price_eur_per_kg,
+                         rp1.oxidizer_price_eur_per_kg);
 }
 
 double operations_kusd(const Design& d, CostConvention convention) {
   const auto p = chapter7(convention);
-  const auto ops = operations_per_flight(
-      {.gtow_kg = d.gtow_kg, .payload_kg = d.payload_kg, .stages = 2, .mode = ReuseMode::expendable, .propellant_keur = propellant_keur2015(d)}, p);
+  const auto ops = operations_per_flight({.gtow_kg = d.gtow_kg,
+                                          .payload_kg = d.payload_kg,
+                                          .stages = 2,
+                                          .mode = ReuseMode::expendable,
+                                          .propellant_keur = propellant_keur2015(d)},
+                                         p);
   return MoneyConverter(p.currency, p.year).from_keur2015(ops.total());
 }
 
 TEST(ThesisCalibration, OperationsPerFlight) {
   // THESIS: Table 5.6 with f_c 0.7, Q_N 0.4 for the vehicle and the total left in k EUR of 2015 under
   // the k$ label: within 2 % (the reconstruction gives 0.2 %).
-  for (const auto& d : kDesigns) EXPECT_TRUE(within_relative(operations_kusd(d, CostConvention::thesis), d.operations_kusd, 0.02)) << d.name;
+  for (const auto& d : kDesigns)
+    EXPECT_TRUE(within_relative(operations_kusd(d, CostConvention::thesis), d.operations_kusd, 0.02)) << d.name;
   // CORRECTED converts and counts Q_N per stage: 20 to 30 % more (the ratio of the conversion, 1.18, and
   // the second stage's flight operations).
   for (const auto& d : kDesigns) {
@@ -125,7 +131,8 @@ TEST(ThesisCalibration, F0OfTwoStages) {
   auto p = chapter7(CostConvention::thesis);
   EXPECT_DOUBLE_EQ(development_factor(p, ReuseMode::expendable, 3), development_factor(p, ReuseMode::expendable, 2));
   p.convention = CostConvention::corrected;
-  EXPECT_NEAR(development_factor(p, ReuseMode::expendable, 3) / development_factor(p, ReuseMode::expendable, 2), 1.04, 1e-12);
+  EXPECT_NEAR(development_factor(p, ReuseMode::expendable, 3) / development_factor(p, ReuseMode::expendable, 2), 1.04,
+              1e-12);
 }
 
 }  // namespace

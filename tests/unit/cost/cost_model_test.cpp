@@ -19,11 +19,25 @@ namespace {
 using test::within_relative;
 
 Vehicle small_launcher(const PropellantCatalog& catalog) {
-  StageDesign s1{.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 9, .chamber_pressure_Pa = 100e5,
-                 .exit_pressure_Pa = 0.5e5, .diameter_m = 1.8, .exit_diameter_m = 0.4, .burn_time_s = 160, .coast_time_s = 10,
+  StageDesign s1{.kind = StageKind::liquid,
+                 .propellant = "LOX_RP1",
+                 .engines = 9,
+                 .chamber_pressure_Pa = 100e5,
+                 .exit_pressure_Pa = 0.5e5,
+                 .diameter_m = 1.8,
+                 .exit_diameter_m = 0.4,
+                 .burn_time_s = 160,
+                 .coast_time_s = 10,
                  .mixture_ratio = 2.4};
-  StageDesign s2{.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 1, .chamber_pressure_Pa = 100e5,
-                 .exit_pressure_Pa = 0.01e5, .diameter_m = 1.8, .exit_diameter_m = 0.9, .burn_time_s = 400, .mixture_ratio = 2.4};
+  StageDesign s2{.kind = StageKind::liquid,
+                 .propellant = "LOX_RP1",
+                 .engines = 1,
+                 .chamber_pressure_Pa = 100e5,
+                 .exit_pressure_Pa = 0.01e5,
+                 .diameter_m = 1.8,
+                 .exit_diameter_m = 0.9,
+                 .burn_time_s = 400,
+                 .mixture_ratio = 2.4};
   const VehicleDesign d{.stages = {s1, s2}, .payload_mass_kg = 500, .reuse = {}};
   return build_vehicle(d, catalog, VehicleModelConstants{}).value();
 }
@@ -44,7 +58,8 @@ TEST_F(CostModel, PriceIsCostPerFlightWithTheMargin) {
   const CostParameters p;
   const auto c = price_vehicle(expendable, p, cers, catalog);
   // Eq. 5.9: CpF = C_dev / flights + C_man + C_ops (+ recovery and refurbishment, none here); Eq. 5.10: PpF = 1.08 CpF.
-  EXPECT_TRUE(within_relative(c.cost_per_flight, c.development.value / 100 + c.manufacturing.value + c.operations.total(), 1e-12));
+  EXPECT_TRUE(within_relative(c.cost_per_flight,
+                              c.development.value / 100 + c.manufacturing.value + c.operations.total(), 1e-12));
   EXPECT_TRUE(within_relative(c.price_per_flight, 1.08 * c.cost_per_flight, 1e-12));
   EXPECT_TRUE(within_relative(c.price_per_kg, c.price_per_flight / 500, 1e-12));
   EXPECT_EQ(c.recovery, 0);
@@ -115,17 +130,16 @@ TEST_F(CostModel, EachConventionSwitchMovesOnlyItsItem) {
   const Vehicle v = with_mode(ReuseMode::rtls);
   const auto figures = [&](const CostParameters& p) {
     const auto c = price_vehicle(v, p, cers, catalog);
-    return std::map<std::string, double>{
-        {"tfu", c.tfu.value},
-        {"tfu stage 1", c.stages[0].tfu.value},
-        {"development", c.development.value},
-        {"manufacturing", c.manufacturing.value},
-        {"manufacturing stage 2", c.stages[1].manufacturing.value},
-        {"refurbishment", c.refurbishment},
-        {"ground", c.operations.ground},
-        {"flight and mission", c.operations.flight_and_mission},
-        {"indirect", c.operations.indirect},
-        {"fees", c.operations.fees_and_insurance}};
+    return std::map<std::string, double>{{"tfu", c.tfu.value},
+                                         {"tfu stage 1", c.stages[0].tfu.value},
+                                         {"development", c.development.value},
+                                         {"manufacturing", c.manufacturing.value},
+                                         {"manufacturing stage 2", c.stages[1].manufacturing.value},
+                                         {"refurbishment", c.refurbishment},
+                                         {"ground", c.operations.ground},
+                                         {"flight and mission", c.operations.flight_and_mission},
+                                         {"indirect", c.operations.indirect},
+                                         {"fees", c.operations.fees_and_insurance}};
   };
   const auto corrected = figures(base);
   ASSERT_EQ(base.switches().reused_stage_divided_twice, false);  // CORRECTED: all off
@@ -137,13 +151,18 @@ TEST_F(CostModel, EachConventionSwitchMovesOnlyItsItem) {
   const std::vector<Case> cases = {
       // Avionics, power, adapter, fairing and equipment bay go to stage 1 and, reused with it, are
       // amortised over its flights (and, with its own refurbishment, refurbished).
-      {"vehicle_items_with_first_stage", &ConventionSwitches::vehicle_items_with_first_stage,
+      {"vehicle_items_with_first_stage",
+       &ConventionSwitches::vehicle_items_with_first_stage,
        {"tfu stage 1", "manufacturing", "manufacturing stage 2", "refurbishment"}},
       {"reused_stage_divided_twice", &ConventionSwitches::reused_stage_divided_twice, {"manufacturing"}},
       {"refurbishment_of_last_unit", &ConventionSwitches::refurbishment_of_last_unit, {"refurbishment"}},
       {"f0_of_two_stages", &ConventionSwitches::f0_of_two_stages, {}},  // two stages: 1.04^2 either way
-      {"vehicle_complexity_not_per_stage", &ConventionSwitches::vehicle_complexity_not_per_stage, {"flight and mission"}},
-      {"operations_not_converted", &ConventionSwitches::operations_not_converted, {"ground", "flight and mission", "indirect", "fees"}},
+      {"vehicle_complexity_not_per_stage",
+       &ConventionSwitches::vehicle_complexity_not_per_stage,
+       {"flight and mission"}},
+      {"operations_not_converted",
+       &ConventionSwitches::operations_not_converted,
+       {"ground", "flight and mission", "indirect", "fees"}},
   };
   for (const auto& k : cases) {
     CostParameters p = base;
@@ -176,7 +195,8 @@ TEST_F(CostModel, ThesisDividesTheReusedStageTwice) {
   p.convention = CostConvention::thesis;
   const auto thesis = price_vehicle(v, p, cers, catalog);
   const auto item_named = [](const CostBreakdown& c, const std::string& name, std::size_t stage) {
-    const auto it = std::find_if(c.items.begin(), c.items.end(), [&](const auto& i) { return i.item.name == name && i.item.stage == stage; });
+    const auto it = std::find_if(c.items.begin(), c.items.end(),
+                                 [&](const auto& i) { return i.item.name == name && i.item.stage == stage; });
     return it == c.items.end() ? nullptr : &*it;
   };
   const auto* tank = item_named(corrected, "oxidizer_tank", 0);

@@ -24,8 +24,16 @@ using test::within_relative;
 CostParameters unit_factors() {
   CostParameters p;
   p.profit_retention_factor = 0.969466;
-  p.transcost = {.f1 = 1.0, .f3 = 1, .f8 = 1, .fc = 1, .fv = 1, .f10_development = 1, .f10_manufacturing = 1,
-                 .f11_development = 1, .f11_manufacturing = 1, .f11_operations = 1};
+  p.transcost = {.f1 = 1.0,
+                 .f3 = 1,
+                 .f8 = 1,
+                 .fc = 1,
+                 .fv = 1,
+                 .f10_development = 1,
+                 .f10_manufacturing = 1,
+                 .f11_development = 1,
+                 .f11_manufacturing = 1,
+                 .f11_operations = 1};
   return p;
 }
 
@@ -45,7 +53,8 @@ TEST(Learning, LongRunsMatchTheDirectSum) {
     for (long first : {1L, 37L}) {
       double direct = 0;
       for (long k = first; k <= last; ++k) direct += wright_unit_factor(static_cast<double>(k), 0.85);
-      EXPECT_TRUE(within_relative(mean_unit_factor(first, last, 0.85), direct / static_cast<double>(last - first + 1), 1e-9))
+      EXPECT_TRUE(
+          within_relative(mean_unit_factor(first, last, 0.85), direct / static_cast<double>(last - first + 1), 1e-9))
           << first << ".." << last;
     }
   }

@@ -34,7 +34,9 @@ Fitness rastrigin(const Vector& x) {
   return {{s}, 0};
 }
 // ZDT1 (Zitzler, Deb and Thiele 2000): the Pareto front is f2 = 1 - sqrt(f1) with g = 1.
-double zdt1_g(const Vector& x) { return 1 + 9 * std::accumulate(x.begin() + 1, x.end(), 0.0) / static_cast<double>(x.size() - 1); }
+double zdt1_g(const Vector& x) {
+  return 1 + 9 * std::accumulate(x.begin() + 1, x.end(), 0.0) / static_cast<double>(x.size() - 1);
+}
 Fitness zdt1(const Vector& x) {
   const double g = zdt1_g(x);
   return {{x[0], g * (1 - std::sqrt(x[0] / g))}, 0};
@@ -51,14 +53,17 @@ double solve(Algorithm& a, ThreadEvaluator::Function f) {
 TEST(DifferentialEvolution, ClassicVariantsSolveTheSphere) {
   // 10 variables in [-5, 5]; population 30, 800 generations (24 000 evaluations): below 1e-6.
   for (auto variant : {DeVariant::rand_1_bin, DeVariant::best_1_bin, DeVariant::current_to_best_1_bin}) {
-    DifferentialEvolution de(box(10, -5, 5), {.population = 30, .variant = variant, .F = 0.6, .CR = 0.5, .seed = 3, .stop = {.generations = 800}});
+    DifferentialEvolution de(
+        box(10, -5, 5),
+        {.population = 30, .variant = variant, .F = 0.6, .CR = 0.5, .seed = 3, .stop = {.generations = 800}});
     EXPECT_LT(solve(de, sphere), 1e-6) << static_cast<int>(variant);
   }
 }
 
 TEST(DifferentialEvolution, JdeSolvesRosenbrock) {
   // 5 variables in [-5, 10]; population 40, 3000 generations: below 1e-4 (the minimum is at 1, ..., 1).
-  DifferentialEvolution de(box(5, -5, 10), {.population = 40, .variant = DeVariant::jde, .seed = 7, .stop = {.generations = 3000}});
+  DifferentialEvolution de(box(5, -5, 10),
+                           {.population = 40, .variant = DeVariant::jde, .seed = 7, .stop = {.generations = 3000}});
   EXPECT_LT(solve(de, rosenbrock), 1e-4);
   const auto best = de.best();
   for (double v : best.front().x) EXPECT_NEAR(v, 1.0, 1e-2);
@@ -67,8 +72,11 @@ TEST(DifferentialEvolution, JdeSolvesRosenbrock) {
 TEST(Archipelago, IslandsSolveRastrigin) {
   // 5 variables in [-5.12, 5.12]; 4 jDE islands of 20 on a ring, migrating every 10 generations,
   // 1000 generations (80 000 evaluations): the global minimum, below 1e-6.
-  Archipelago a(box(5, -5.12, 5.12), {.islands = 4, .migration_interval = 10, .topology = Topology::ring,
-                                      .island = {.population = 20, .variant = DeVariant::jde, .seed = 11}, .stop = {.generations = 1000}});
+  Archipelago a(box(5, -5.12, 5.12), {.islands = 4,
+                                      .migration_interval = 10,
+                                      .topology = Topology::ring,
+                                      .island = {.population = 20, .variant = DeVariant::jde, .seed = 11},
+                                      .stop = {.generations = 1000}});
   EXPECT_LT(solve(a, rastrigin), 1e-6);
 }
 
@@ -76,21 +84,27 @@ TEST(Archipelago, StopsOnItsRules) {
   Archipelago a(box(3, -5, 5), {.islands = 2, .island = {.population = 10, .seed = 1}, .stop = {.evaluations = 200}});
   solve(a, sphere);
   EXPECT_EQ(a.evaluations(), 200);
-  Archipelago t(box(3, -5, 5), {.islands = 2, .island = {.population = 10, .seed = 1}, .stop = {.generations = 100000, .target_fitness = 1e-3}});
+  Archipelago t(
+      box(3, -5, 5),
+      {.islands = 2, .island = {.population = 10, .seed = 1}, .stop = {.generations = 100000, .target_fitness = 1e-3}});
   EXPECT_LE(solve(t, sphere), 1e-3);
   EXPECT_LT(t.generation(), 100000);
 }
 
 TEST(HarmonySearch, SolvesTheSphere) {
   // 5 variables in [-5, 5]; memory 20, 30 000 improvisations in batches of 8: below 1e-4.
-  HarmonySearch h(box(5, -5, 5), {.memory_size = 20, .hmcr = 0.95, .bw_min = 1e-6, .bw_max = 0.2, .batch = 8, .improvisations = 30000, .seed = 5});
+  HarmonySearch h(
+      box(5, -5, 5),
+      {.memory_size = 20, .hmcr = 0.95, .bw_min = 1e-6, .bw_max = 0.2, .batch = 8, .improvisations = 30000, .seed = 5});
   EXPECT_LT(solve(h, sphere), 1e-4);
 }
 
 TEST(HarmonySearch, ApproachesTheZdt1Front) {
   // 5 variables in [0, 1]; memory 30, 40 000 improvisations: the kept front within 0.1 of g = 1
   // (f2 = 1 - sqrt(f1)), spread over f1.
-  HarmonySearch h(box(5, 0, 1), {.memory_size = 30, .hmcr = 0.95, .bw_min = 1e-5, .bw_max = 0.2, .batch = 8, .improvisations = 40000, .seed = 9});
+  HarmonySearch h(
+      box(5, 0, 1),
+      {.memory_size = 30, .hmcr = 0.95, .bw_min = 1e-5, .bw_max = 0.2, .batch = 8, .improvisations = 40000, .seed = 9});
   ThreadEvaluator e(zdt1, 2);
   run(h, e);
   const auto front = h.best();
@@ -119,8 +133,11 @@ class ShuffledEvaluator final : public BatchEvaluator {
 };
 
 TEST(Determinism, SameSeedSameResultWhateverTheEvaluationOrder) {
-  const ArchipelagoSettings s{.islands = 3, .migration_interval = 5, .topology = Topology::fully_connected,
-                              .island = {.population = 12, .variant = DeVariant::jde, .seed = 42}, .stop = {.generations = 60}};
+  const ArchipelagoSettings s{.islands = 3,
+                              .migration_interval = 5,
+                              .topology = Topology::fully_connected,
+                              .island = {.population = 12, .variant = DeVariant::jde, .seed = 42},
+                              .stop = {.generations = 60}};
   Archipelago one(box(4, -5, 5), s), four(box(4, -5, 5), s), shuffled(box(4, -5, 5), s);
   ThreadEvaluator e1(rastrigin, 1), e4(rastrigin, 4);
   ShuffledEvaluator es;
@@ -135,7 +152,9 @@ TEST(Determinism, SameSeedSameResultWhateverTheEvaluationOrder) {
 TEST(Determinism, ARestoredArchipelagoContinuesBitForBit) {
   // A checkpoint after 12 generations, restored into a new archipelago and run to 40, ends where an
   // uninterrupted run of 40 ends.
-  const ArchipelagoSettings s{.islands = 3, .migration_interval = 4, .island = {.population = 10, .variant = DeVariant::jde, .seed = 8},
+  const ArchipelagoSettings s{.islands = 3,
+                              .migration_interval = 4,
+                              .island = {.population = 10, .variant = DeVariant::jde, .seed = 8},
                               .stop = {.generations = 40}};
   ThreadEvaluator e(rastrigin, 2);
   Archipelago whole(box(4, -5, 5), s);
@@ -169,7 +188,9 @@ TEST(Algorithms, RefuseBadSettings) {
             "differential evolution needs a population of at least 5, not 3");
   EXPECT_EQ(input_error_of([] { DifferentialEvolution(box(2, 0, 1), {.F = 3.0, .CR = 0.5}); }),
             "differential evolution: F must be in (0, 2] and CR in [0, 1], not F 3 and CR 0.5");
-  EXPECT_EQ(input_error_of([] { DifferentialEvolution({{1.0}, {0.0}}, {}); }),
+  EXPECT_EQ(input_error_of([] {
+              DifferentialEvolution({{1.0}, {0.0}}, {});
+            }),
             "differential evolution: lower bound 0 (1) is above the upper (0)");
   EXPECT_EQ(input_error_of([] { HarmonySearch(box(2, 0, 1), {.memory_size = 1}); }),
             "harmony search needs a memory of at least 2, not 1");

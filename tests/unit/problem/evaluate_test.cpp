@@ -59,12 +59,14 @@ TEST(DesignSpaceApply, EqualsReadingTheConfigWithTheVectorFixed) {
     for (std::size_t k = 0; k < applied.vehicle.stages.size(); ++k)
       expect_equal_members(applied.vehicle.stages[k], read.design.vehicle.stages[k], &StageDesign::chamber_pressure_Pa,
                            &StageDesign::exit_pressure_Pa, &StageDesign::diameter_m, &StageDesign::exit_diameter_m,
-                           &StageDesign::burn_time_s, &StageDesign::coast_time_s, &StageDesign::mixture_ratio, &StageDesign::engines);
+                           &StageDesign::burn_time_s, &StageDesign::coast_time_s, &StageDesign::mixture_ratio,
+                           &StageDesign::engines);
     EXPECT_EQ(applied.flight.mission.pitch_deg, read.design.flight.mission.pitch_deg);
     const auto& p = applied.flight.plan;
-    expect_equal_members(p, read.design.flight.plan, &ReturnPlan::boostback_time_s, &ReturnPlan::boostback_pitch_rad, &ReturnPlan::yaw_rad,
-                         &ReturnPlan::reentry_start_altitude_m, &ReturnPlan::reentry_end_altitude_m,
-                         &ReturnPlan::solve_landing_burn_start, &ReturnPlan::landing_burn_start_altitude_m);
+    expect_equal_members(p, read.design.flight.plan, &ReturnPlan::boostback_time_s, &ReturnPlan::boostback_pitch_rad,
+                         &ReturnPlan::yaw_rad, &ReturnPlan::reentry_start_altitude_m,
+                         &ReturnPlan::reentry_end_altitude_m, &ReturnPlan::solve_landing_burn_start,
+                         &ReturnPlan::landing_burn_start_altitude_m);
     EXPECT_FALSE(p.solve_landing_burn_start);  // fixed by the vector: flown as given
   }
 }
@@ -88,7 +90,8 @@ TEST(DesignRules, NineNozzlesPackWithinTheStageOrTheCandidateIsInfeasible) {
   // launcher_elements.hpp: nine nozzles take 3.61 exit diameters (Falcon 9's octaweb, 8 around 1), so
   // on a 1.8 m stage 0.49 m nozzles fit (1.769 m) and 0.5 m ones do not (1.805 m).
   VehicleDesign design;
-  design.stages.push_back({.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 9, .diameter_m = 1.8, .exit_diameter_m = 0.49});
+  design.stages.push_back(
+      {.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 9, .diameter_m = 1.8, .exit_diameter_m = 0.49});
   EXPECT_FALSE(design_rule_fault(design));
   design.stages[0].exit_diameter_m = 0.5;
   const auto fault = design_rule_fault(design);
@@ -120,7 +123,8 @@ TEST(Evaluate, AFixedDesignIsPricedAndFlownWithItsReturn) {
   const auto e = evaluate(inputs, {.flights = Flights::ascent_and_return});
   ASSERT_TRUE(e.built()) << e.infeasible_reason;
   EXPECT_GT(e.price_per_flight, 0);
-  EXPECT_EQ(e.price_per_flight, inputs.models.money.from_keur2015(e.cost->price_per_flight));  // k USD 2018, not k EUR 2015
+  EXPECT_EQ(e.price_per_flight,
+            inputs.models.money.from_keur2015(e.cost->price_per_flight));  // k USD 2018, not k EUR 2015
   EXPECT_NE(e.price_per_flight, e.cost->price_per_flight);
   ASSERT_TRUE(e.ascent);
   EXPECT_TRUE(e.descent);

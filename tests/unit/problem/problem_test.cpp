@@ -79,7 +79,8 @@ TEST(LauncherProblem, FitnessCasesOfEquations6_1To6_7) {
   EXPECT_FALSE(e.reason.empty());
   // The middle of the bounds: a vehicle that flies; its fitness lies in the band of its case.
   std::vector<double> mid;
-  for (std::size_t i = 0; i < problem.space().size(); ++i) mid.push_back((problem.space().bounds().lower[i] + problem.space().bounds().upper[i]) / 2);
+  for (std::size_t i = 0; i < problem.space().size(); ++i)
+    mid.push_back((problem.space().bounds().lower[i] + problem.space().bounds().upper[i]) / 2);
   mid[3] = 0.4;  // nine 1.1 m exits do not pack in the 1.75 m stage (engine_cluster_diameter_m); 0.4 m do
   const auto m = problem.evaluate(mid);
   EXPECT_GT(m.gtow_kg, 0);
@@ -96,7 +97,8 @@ TEST(LauncherProblem, CoupledModeCarriesTheReturnInTheVector) {
   ASSERT_EQ(problem.space().size(), 26u);
   EXPECT_EQ(problem.space().names()[21], "reuse.boostback_time_s");
   std::vector<double> mid;
-  for (std::size_t i = 0; i < problem.space().size(); ++i) mid.push_back((problem.space().bounds().lower[i] + problem.space().bounds().upper[i]) / 2);
+  for (std::size_t i = 0; i < problem.space().size(); ++i)
+    mid.push_back((problem.space().bounds().lower[i] + problem.space().bounds().upper[i]) / 2);
   const auto e = problem.evaluate(mid);
   EXPECT_TRUE(std::isfinite(e.fitness.objectives.front()));
   if (e.fitness_case == FitnessCase::orbit_reached) {
@@ -119,7 +121,8 @@ TEST(LauncherProblem, AnyVectorGivesAFiniteFitnessAndNoException) {
     std::vector<double> x(problem.space().size());
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double span = b.upper[i] - b.lower[i];
-      x[i] = trial % 4 == 3 ? b.lower[i] + (uniform() * 6 - 3) * span : b.lower[i] + uniform() * span;  // every 4th far outside
+      x[i] = trial % 4 == 3 ? b.lower[i] + (uniform() * 6 - 3) * span
+                            : b.lower[i] + uniform() * span;  // every 4th far outside
     }
     Evaluation e;
     ASSERT_NO_THROW(e = problem.evaluate(x)) << "trial " << trial;
@@ -134,9 +137,11 @@ TEST(LauncherProblem, TheReferenceProblemReachesOrbitOnASmallBudget) {
   // design that reaches the target orbit (REQ-TR-001..003).
   const auto doc = reference_problem();
   const LauncherProblem problem(*doc);
-  optim::Archipelago a(problem.space().bounds(), {.islands = 4, .migration_interval = 10,
-                                                  .island = {.population = 20, .variant = optim::DeVariant::jde, .seed = 1},
-                                                  .stop = {.generations = 100}});
+  optim::Archipelago a(problem.space().bounds(),
+                       {.islands = 4,
+                        .migration_interval = 10,
+                        .island = {.population = 20, .variant = optim::DeVariant::jde, .seed = 1},
+                        .stop = {.generations = 100}});
   optim::ThreadEvaluator e([&](const optim::Vector& x) { return problem.evaluate(x).fitness; }, 2);
   optim::run(a, e);
   const auto best = problem.evaluate(a.best().front().x);
@@ -147,7 +152,9 @@ TEST(LauncherProblem, TheReferenceProblemReachesOrbitOnASmallBudget) {
 TEST(LauncherProblem, SameSeedSameCampaignWhateverTheThreads) {
   const auto doc = reference_problem();
   const LauncherProblem problem(*doc);
-  const optim::ArchipelagoSettings s{.islands = 2, .island = {.population = 10, .variant = optim::DeVariant::jde, .seed = 5}, .stop = {.generations = 8}};
+  const optim::ArchipelagoSettings s{.islands = 2,
+                                     .island = {.population = 10, .variant = optim::DeVariant::jde, .seed = 5},
+                                     .stop = {.generations = 8}};
   optim::Archipelago one(problem.space().bounds(), s), three(problem.space().bounds(), s);
   const auto f = [&](const optim::Vector& x) { return problem.evaluate(x).fitness; };
   optim::ThreadEvaluator e1(f, 1), e3(f, 3);

@@ -27,7 +27,8 @@ TEST(ReturnFitness, Equations6_8To6_11) {
   // Stopped 3 m up, 2 m/s, 1 km away: p = 1, f = (3, 2, 1000). Hitting the ground at 150 m/s 20 km
   // away: p = 1e9 (v > 100 m/s and dd > 10 km).
   EXPECT_EQ(return_fitness(ended(ReturnEnd::stopped, 3, 2, 1000)).objectives, (std::vector<double>{3, 2, 1000}));
-  EXPECT_EQ(return_fitness(ended(ReturnEnd::touchdown, 0, 150, 20e3)).objectives, (std::vector<double>{0, 150e9, 20e3 * 1e9}));
+  EXPECT_EQ(return_fitness(ended(ReturnEnd::touchdown, 0, 150, 20e3)).objectives,
+            (std::vector<double>{0, 150e9, 20e3 * 1e9}));
 }
 
 TEST(ReturnFitness, InfeasibleReturnsTakeAFinitePenaltyOrderedByHowCloseTheyCame) {
@@ -57,25 +58,25 @@ TEST(ReturnFitness, NotFlownScoresTheWorst) {
 
 // Line numbers of this text matter: the test below points at them.
 const std::string kReturnConfig =
-    "mission {\n"                                                                          // 1
-    "  payload_mass_kg: 500 launch_azimuth_deg: 90\n"                                      // 2
-    "  launch_site { latitude_deg: 28.6 longitude_deg: -80.6 altitude_m: 0 }\n"            // 3
-    "  target_orbit { altitude_m: 400000 }\n"                                              // 4
-    "}\n"                                                                                  // 5
-    "stage { kind: LIQUID propellant: LOX_RP1 engines: 9\n"                                // 6
-    "  chamber_pressure_bar { value: 100 } exit_pressure_bar { value: 0.8 }\n"             // 7
-    "  stage_diameter_m { value: 1.8 } exit_diameter_m { value: 0.45 }\n"                   // 8
-    "  burn_time_s { value: 160 } mixture_ratio { value: 2.4 }\n"                          // 9
-    "  pitch_deg { value: 89 } pitch_deg { value: 80 } pitch_deg { value: 60 } }\n"        // 10
-    "stage { kind: LIQUID propellant: LOX_RP1\n"                                           // 11
-    "  chamber_pressure_bar { value: 100 } exit_pressure_bar { value: 0.05 }\n"            // 12
+    "mission {\n"                                                                                 // 1
+    "  payload_mass_kg: 500 launch_azimuth_deg: 90\n"                                             // 2
+    "  launch_site { latitude_deg: 28.6 longitude_deg: -80.6 altitude_m: 0 }\n"                   // 3
+    "  target_orbit { altitude_m: 400000 }\n"                                                     // 4
+    "}\n"                                                                                         // 5
+    "stage { kind: LIQUID propellant: LOX_RP1 engines: 9\n"                                       // 6
+    "  chamber_pressure_bar { value: 100 } exit_pressure_bar { value: 0.8 }\n"                    // 7
+    "  stage_diameter_m { value: 1.8 } exit_diameter_m { value: 0.45 }\n"                         // 8
+    "  burn_time_s { value: 160 } mixture_ratio { value: 2.4 }\n"                                 // 9
+    "  pitch_deg { value: 89 } pitch_deg { value: 80 } pitch_deg { value: 60 } }\n"               // 10
+    "stage { kind: LIQUID propellant: LOX_RP1\n"                                                  // 11
+    "  chamber_pressure_bar { value: 100 } exit_pressure_bar { value: 0.05 }\n"                   // 12
     "  exit_diameter_m { value: 1.2 } burn_time_s { value: 300 } mixture_ratio { value: 2.4 }\n"  // 13
-    "  pitch_deg { value: 30 } pitch_deg { value: 0 } pitch_deg { value: 0 } }\n"          // 14
-    "reuse { mode: DRL\n"                                                                  // 15
-    "  reentry_start_altitude_m { value: 70000 } reentry_end_altitude_m { value: 40000 }\n"  // 16
-    "  landing_burn_start_altitude_m { min: 500 max: 15000 }\n"                            // 17
-    "  reentry_target_speed_mps: SPEED\n"                                                  // 18
-    "}\n";                                                                                 // 19
+    "  pitch_deg { value: 30 } pitch_deg { value: 0 } pitch_deg { value: 0 } }\n"                 // 14
+    "reuse { mode: DRL\n"                                                                         // 15
+    "  reentry_start_altitude_m { value: 70000 } reentry_end_altitude_m { value: 40000 }\n"       // 16
+    "  landing_burn_start_altitude_m { min: 500 max: 15000 }\n"                                   // 17
+    "  reentry_target_speed_mps: SPEED\n"                                                         // 18
+    "}\n";                                                                                        // 19
 
 config::FlightInputs read_with_speed(const std::string& speed) {
   std::string text = kReturnConfig;

@@ -53,19 +53,22 @@ TEST(NozzleFlow, TheVacuumUpperStageOfTheReferenceDesignSeparatesAtSeaLevel) {
   EXPECT_TRUE(upper_sea_level.separated);
   EXPECT_LT(upper_sea_level.separation_area_ratio, upper.expansion_ratio);
   EXPECT_GT(upper_sea_level.thrust_N, std::max(0.0, upper.thrust_N(kSeaLevel_Pa)));  // cutting the nozzle gains thrust
-  EXPECT_FALSE(thrust_at_ambient(upper, 0.0).separated);  // in vacuum it flows full
+  EXPECT_FALSE(thrust_at_ambient(upper, 0.0).separated);                             // in vacuum it flows full
   EXPECT_FALSE(thrust_at_ambient(v.stages[0].engine, kSeaLevel_Pa).separated);
 }
 
 TEST(NozzleFlow, TheConfigChoosesTheConventionAndTheCriterion) {
   EXPECT_EQ(reference_vehicle().settings.nozzle_flow.thrust, OverexpandedThrust::separated_flow);
   EXPECT_EQ(reference_vehicle().settings.nozzle_flow.separation_pressure_ratio, kSummerfieldSeparationPressureRatio);
-  const auto thesis = reference_vehicle("flight { overexpanded_thrust: THESIS separation_pressure_ratio: 0.25 }").settings.nozzle_flow;
+  const auto thesis =
+      reference_vehicle("flight { overexpanded_thrust: THESIS separation_pressure_ratio: 0.25 }").settings.nozzle_flow;
   EXPECT_EQ(thesis.thrust, OverexpandedThrust::thesis);
   EXPECT_EQ(thesis.separation_pressure_ratio, 0.25);
   // 0 < k < 1: a ratio of a wall pressure below the ambient to the ambient.
   for (const char* bad : {"0", "1", "-0.1", "nan"})
-    EXPECT_THROW(reference_vehicle(std::string("flight { separation_pressure_ratio: ") + bad + " }"), config::ConfigError) << bad;
+    EXPECT_THROW(reference_vehicle(std::string("flight { separation_pressure_ratio: ") + bad + " }"),
+                 config::ConfigError)
+        << bad;
 }
 
 TEST(NozzleFlow, TheFlightBurnsWithTheConfiguredThrust) {
@@ -88,8 +91,10 @@ TEST(NozzleFlow, TheFlightBurnsWithTheConfiguredThrust) {
     ASSERT_NEAR(p_a, kSeaLevel_Pa, 1e-6);
     EXPECT_EQ(c.thrust_N, 2 * thrust_at_ambient(engine, p_a, 0.7, built.settings.nozzle_flow).thrust_N) << block;
     const double ideal_N = std::max(0.0, 0.7 * engine.thrust_vac_N - engine.correction * engine.exit_area_m2 * p_a);
-    if (built.settings.nozzle_flow.thrust == OverexpandedThrust::thesis) EXPECT_EQ(c.thrust_N, 2 * ideal_N);
-    else EXPECT_GT(c.thrust_N, 2 * ideal_N);
+    if (built.settings.nozzle_flow.thrust == OverexpandedThrust::thesis)
+      EXPECT_EQ(c.thrust_N, 2 * ideal_N);
+    else
+      EXPECT_GT(c.thrust_N, 2 * ideal_N);
   }
 }
 

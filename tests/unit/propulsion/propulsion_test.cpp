@@ -19,7 +19,9 @@ using test::within_relative;
 // Area ratio of an isentropic nozzle at exit Mach number M (Anderson, Modern Compressible Flow,
 // Eq. 5.20), independent of Eq. 3.5's pressure-ratio form.
 double area_ratio_at_mach(double gamma, double mach) {
-  return 1.0 / mach * std::pow(2.0 / (gamma + 1.0) * (1.0 + (gamma - 1.0) / 2.0 * mach * mach), (gamma + 1.0) / (2.0 * (gamma - 1.0)));
+  return 1.0 / mach *
+         std::pow(2.0 / (gamma + 1.0) * (1.0 + (gamma - 1.0) / 2.0 * mach * mach),
+                  (gamma + 1.0) / (2.0 * (gamma - 1.0)));
 }
 double pressure_ratio_at_mach(double gamma, double mach) {
   return std::pow(1.0 + (gamma - 1.0) / 2.0 * mach * mach, -gamma / (gamma - 1.0));
@@ -80,7 +82,8 @@ double supersonic_mach_at_area_ratio(double gamma, double area_ratio) {
 constexpr double kSeaLevel_Pa = 101325.0;  // US Standard Atmosphere 1976
 const ChamberState kChamber{.temperature_K = 3500, .gamma = 1.2, .molar_mass_kg_per_kmol = 22};
 EnginePerformance engine_with_exit_pressure(double exit_pressure_Pa) {
-  return ideal_rocket(kChamber, {.chamber_pressure_Pa = 1e7, .exit_pressure_Pa = exit_pressure_Pa, .exit_diameter_m = 1.0}, 0.92744);
+  return ideal_rocket(
+      kChamber, {.chamber_pressure_Pa = 1e7, .exit_pressure_Pa = exit_pressure_Pa, .exit_diameter_m = 1.0}, 0.92744);
 }
 
 TEST(NozzleSeparation, AnAttachedNozzleHasTheIdealThrust) {
@@ -96,7 +99,9 @@ TEST(NozzleSeparation, AnAttachedNozzleHasTheIdealThrust) {
   // Throttled to 0.9: p_e 0.45 bar, attached up to 1.125 bar; the thrust is 0.9 F_vac - xi A_e p_a.
   const auto t = thrust_at_ambient(e, 1.1e5, 0.9);
   EXPECT_FALSE(t.separated);
-  EXPECT_TRUE(within_relative(t.thrust_N, e.correction * (0.9 * e.mass_flow_kgps * e.exhaust_velocity_mps + e.exit_area_m2 * (0.9 * 5e4 - 1.1e5)), 1e-12));
+  EXPECT_TRUE(within_relative(
+      t.thrust_N,
+      e.correction * (0.9 * e.mass_flow_kgps * e.exhaust_velocity_mps + e.exit_area_m2 * (0.9 * 5e4 - 1.1e5)), 1e-12));
 }
 
 TEST(NozzleSeparation, TheFlowLeavesTheWallWhereTheIsentropicPressureIsKTimesTheAmbient) {
@@ -111,7 +116,8 @@ TEST(NozzleSeparation, TheFlowLeavesTheWallWhereTheIsentropicPressureIsKTimesThe
       EXPECT_GT(t.separation_area_ratio, 1.0);
       EXPECT_LT(t.separation_area_ratio, e.expansion_ratio);
       const double mach = supersonic_mach_at_area_ratio(kChamber.gamma, t.separation_area_ratio);
-      EXPECT_TRUE(within_relative(pressure_ratio_at_mach(kChamber.gamma, mach), k * kSeaLevel_Pa / (throttle * 1e7), 1e-9))
+      EXPECT_TRUE(
+          within_relative(pressure_ratio_at_mach(kChamber.gamma, mach), k * kSeaLevel_Pa / (throttle * 1e7), 1e-9))
           << "throttle " << throttle << ", k " << k;
     }
   }
@@ -133,8 +139,10 @@ TEST(NozzleSeparation, TheSeparatedThrustLiesBetweenTheIdealAndTheCutNozzles) {
     const double station_ratio = k * kSeaLevel_Pa / 1e7;
     const double mach = std::sqrt(2 / (g - 1) * (std::pow(station_ratio, -(g - 1) / g) - 1));
     const double station_area_m2 = e.throat_area_m2 * area_ratio_at_mach(g, mach);
-    const double velocity_mps = std::sqrt(2 * g / (g - 1) * gas_constant * kChamber.temperature_K * (1 - std::pow(station_ratio, (g - 1) / g)));
-    const double cut_N = e.correction * (e.mass_flow_kgps * velocity_mps + station_area_m2 * (k * kSeaLevel_Pa - kSeaLevel_Pa));
+    const double velocity_mps =
+        std::sqrt(2 * g / (g - 1) * gas_constant * kChamber.temperature_K * (1 - std::pow(station_ratio, (g - 1) / g)));
+    const double cut_N =
+        e.correction * (e.mass_flow_kgps * velocity_mps + station_area_m2 * (k * kSeaLevel_Pa - kSeaLevel_Pa));
     EXPECT_GT(t.thrust_N, std::max(0.0, e.thrust_N(kSeaLevel_Pa))) << exit_pressure_Pa;
     EXPECT_LE(t.thrust_N, cut_N * (1 + 1e-12)) << exit_pressure_Pa;
     EXPECT_TRUE(within_relative(t.thrust_N, cut_N, 1e-9)) << exit_pressure_Pa;
@@ -164,7 +172,8 @@ TEST(NozzleSeparation, FiniteAndNotNegativeEverywhere) {
     for (const double throttle : {1.0, 0.3, 0.05, 0.01}) {
       const auto t = thrust_at_ambient(e, p_a, throttle);
       EXPECT_TRUE(std::isfinite(t.thrust_N) && t.thrust_N >= 0) << p_a << " Pa, throttle " << throttle;
-      EXPECT_TRUE(t.separation_area_ratio >= 1 && t.separation_area_ratio <= e.expansion_ratio) << p_a << " Pa, throttle " << throttle;
+      EXPECT_TRUE(t.separation_area_ratio >= 1 && t.separation_area_ratio <= e.expansion_ratio)
+          << p_a << " Pa, throttle " << throttle;
     }
   }
   // 0.01 of 100 bar against 10 bar: k p_a = 4 bar is above the chamber's 1 bar, the station the throat.

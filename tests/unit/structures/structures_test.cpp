@@ -20,11 +20,11 @@ using test::within_relative;
 TEST(EngineRelations, ReproduceTable3_8) {
   // Table 3.8 (LER and MER values) at the corrected thrust of Table 3.4; the thrust there is rounded
   // to 0.1 kN, hence the 0.2 % tolerance.
-  EXPECT_TRUE(within_relative(engine_length_m(708.1e3, EngineRelations::hydrocarbon), 2.934, 2e-3));   // Merlin 1D
+  EXPECT_TRUE(within_relative(engine_length_m(708.1e3, EngineRelations::hydrocarbon), 2.934, 2e-3));  // Merlin 1D
   EXPECT_TRUE(within_relative(engine_mass_kg(708.1e3, EngineRelations::hydrocarbon), 809.4, 2e-3));
-  EXPECT_TRUE(within_relative(engine_length_m(63.8e3, EngineRelations::hydrogen), 1.983, 2e-3));      // HM7B
+  EXPECT_TRUE(within_relative(engine_length_m(63.8e3, EngineRelations::hydrogen), 1.983, 2e-3));  // HM7B
   EXPECT_TRUE(within_relative(engine_mass_kg(63.8e3, EngineRelations::hydrogen), 161.1, 2e-3));
-  EXPECT_TRUE(within_relative(engine_mass_kg(1109.9e3, EngineRelations::hydrogen), 1750.2, 2e-3));    // LE7A
+  EXPECT_TRUE(within_relative(engine_mass_kg(1109.9e3, EngineRelations::hydrogen), 1750.2, 2e-3));  // LE7A
 }
 
 TEST(LiquidStage, TankLengthThicknessAndIntertank) {
@@ -53,19 +53,19 @@ TEST(LiquidStage, TankLengthThicknessAndIntertank) {
 }
 
 TEST(LauncherElements, HandCalculations) {
-  EXPECT_TRUE(within_relative(intertank_mass_kg(2.0, false, 0.25), 37.732, 1e-4));           // Eq. 3.26
-  EXPECT_TRUE(within_relative(fairing_length_m(1.2), 3.8584, 1e-4));                         // Eq. 3.28
-  EXPECT_TRUE(within_relative(fairing_mass_kg(3.8583844, 1.2), 197.54, 1e-4));               // Eq. 3.29
+  EXPECT_TRUE(within_relative(intertank_mass_kg(2.0, false, 0.25), 37.732, 1e-4));  // Eq. 3.26
+  EXPECT_TRUE(within_relative(fairing_length_m(1.2), 3.8584, 1e-4));                // Eq. 3.28
+  EXPECT_TRUE(within_relative(fairing_mass_kg(3.8583844, 1.2), 197.54, 1e-4));      // Eq. 3.29
   // Eq. 3.27 and 3.30 for a 2 m liquid stage with a 2.5 m engine.
   EXPECT_TRUE(within_relative(interstage_length_m(2.5, 2.0, false, false), 2.9, 1e-12));
   EXPECT_TRUE(within_relative(interstage_length_m(2.5, 2.0, false, true), 3.074, 1e-12));
   EXPECT_TRUE(within_relative(interstage_length_m(1.2, 2.0, true, false), 1.3, 1e-12));
   EXPECT_TRUE(within_relative(interstage_mass_kg(2.9, 2.0, true), 350.54, 1e-4));
   EXPECT_TRUE(within_relative(interstage_mass_kg(3.074, 2.0, false), 284.28, 1e-4));
-  EXPECT_TRUE(within_relative(pad_interface_mass_kg(2.0), 227.45, 1e-4));                   // Eq. 3.31
-  EXPECT_TRUE(within_relative(avionics_mass_kg(2.0, 30.0), 81.4645, 1e-6));                  // Eq. 3.32
-  EXPECT_TRUE(within_relative(electrical_power_mass_kg(81.4645), 27.0544, 1e-5));            // Eq. 3.33
-  EXPECT_TRUE(within_relative(payload_adapter_mass_kg(500), 2.5913, 1e-4));                  // Eq. 3.34
+  EXPECT_TRUE(within_relative(pad_interface_mass_kg(2.0), 227.45, 1e-4));          // Eq. 3.31
+  EXPECT_TRUE(within_relative(avionics_mass_kg(2.0, 30.0), 81.4645, 1e-6));        // Eq. 3.32
+  EXPECT_TRUE(within_relative(electrical_power_mass_kg(81.4645), 27.0544, 1e-5));  // Eq. 3.33
+  EXPECT_TRUE(within_relative(payload_adapter_mass_kg(500), 2.5913, 1e-4));        // Eq. 3.34
 }
 
 TEST(SolidMotor, CaseAndNozzleLengths) {
@@ -96,7 +96,8 @@ TEST(MassBreakdown, CorrectionAddsItsMassToTheUnmodelledEquipment) {
   m[Element::engines] = 1000;
   m[Element::fuel_tank] = 500;
   const EquipmentShare shares[] = {{Element::pipes, 0.25}, {Element::valves, 0.75}};
-  apply_inert_mass_correction(m, 1.31862, {Element::engines, Element::fuel_tank}, CorrectionAllocation::equipment, shares);
+  apply_inert_mass_correction(m, 1.31862, {Element::engines, Element::fuel_tank}, CorrectionAllocation::equipment,
+                              shares);
   EXPECT_TRUE(within_relative(m.total_kg(), 1.31862 * 1500, 1e-12));
   EXPECT_TRUE(within_relative(m[Element::valves], 0.75 * 0.31862 * 1500, 1e-12));
   EXPECT_EQ(m[Element::engines], 1000);
@@ -107,7 +108,8 @@ TEST(MassBreakdown, ProportionalCorrectionScalesEveryModelledElement) {
   m[Element::engines] = 1000;
   m[Element::fuel_tank] = 500;
   m[Element::avionics] = 100;  // not among the modelled elements: unchanged
-  apply_inert_mass_correction(m, 1.31862, {Element::engines, Element::fuel_tank}, CorrectionAllocation::proportional, {});
+  apply_inert_mass_correction(m, 1.31862, {Element::engines, Element::fuel_tank}, CorrectionAllocation::proportional,
+                              {});
   EXPECT_TRUE(within_relative(m[Element::engines], 1318.62, 1e-12));
   EXPECT_TRUE(within_relative(m[Element::fuel_tank], 659.31, 1e-12));
   EXPECT_EQ(m[Element::avionics], 100);

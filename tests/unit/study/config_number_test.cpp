@@ -23,14 +23,15 @@ TEST(ConfigNumber, ReadsSetFieldsAndFixedParametersAndNothingForUnsetOnes) {
   const auto engines = number_at(c, "stage[0].engines", "c.pbtxt", 1);
   EXPECT_EQ(engines->value, 9);
   EXPECT_TRUE(engines->integer);
-  EXPECT_FALSE(number_at(c, "cost.transcost.f1", "c.pbtxt", 1));   // unset: the model's default, not 0
-  EXPECT_FALSE(number_at(c, "stage[1].engines", "c.pbtxt", 1));    // no second stage
+  EXPECT_FALSE(number_at(c, "cost.transcost.f1", "c.pbtxt", 1));  // unset: the model's default, not 0
+  EXPECT_FALSE(number_at(c, "stage[1].engines", "c.pbtxt", 1));   // no second stage
   EXPECT_FALSE(number_at(c, "model_factors.isp", "c.pbtxt", 1));
 }
 
 TEST(ConfigNumber, BadPathsAreConfigErrorsAtTheirLine) {
   const auto doc = config::Document::parse(kText, "c.pbtxt");
-  for (const std::string path : {"cost.nope", "cost.transcost", "stage.engines", "stage[0].chamber_pressure_bar", "cost.launches_per_year.x"}) {
+  for (const std::string path :
+       {"cost.nope", "cost.transcost", "stage.engines", "stage[0].chamber_pressure_bar", "cost.launches_per_year.x"}) {
     try {
       number_at(doc->config(), path, "s.pbtxt", 7);
       ADD_FAILURE() << path << " accepted";

@@ -80,8 +80,10 @@ TEST(Sweep, EveryPointIsTheCostModelsPriceAtThatParameter) {
       auto p = r.parameters;
       p.total_launches = s.total_launches;
       p.first_stage_reuses = static_cast<int>(reuses.values[i]);
-      EXPECT_DOUBLE_EQ(s.price_per_flight[i], money.from_keur2015(price_vehicle(vehicle, p, cers, r.propellants).price_per_flight));
-      EXPECT_DOUBLE_EQ(s.expendable_price_per_flight[i], money.from_keur2015(price_vehicle(twin, p, cers, r.propellants).price_per_flight));
+      EXPECT_DOUBLE_EQ(s.price_per_flight[i],
+                       money.from_keur2015(price_vehicle(vehicle, p, cers, r.propellants).price_per_flight));
+      EXPECT_DOUBLE_EQ(s.expendable_price_per_flight[i],
+                       money.from_keur2015(price_vehicle(twin, p, cers, r.propellants).price_per_flight));
       // An expendable vehicle builds a new first stage every flight: its price ignores the reuses.
       EXPECT_DOUBLE_EQ(s.expendable_price_per_flight[i], s.expendable_price_per_flight[0]);
       EXPECT_NEAR(s.reduction_pct[i], 100 * (1 - s.price_per_flight[i] / s.expendable_price_per_flight[i]), 1e-9);
@@ -93,7 +95,8 @@ TEST(Sweep, EveryPointIsTheCostModelsPriceAtThatParameter) {
   // The grid's row of 100 launches is the reuses sweep's series of 100 launches.
   const auto& grid = report.grid;
   const auto row = std::find(grid.total_launches.begin(), grid.total_launches.end(), 100) - grid.total_launches.begin();
-  for (std::size_t i = 0; i < grid.reuses.size(); ++i) EXPECT_DOUBLE_EQ(grid.price_per_flight[row][i], reuses.series[1].price_per_flight[i]);
+  for (std::size_t i = 0; i < grid.reuses.size(); ++i)
+    EXPECT_DOUBLE_EQ(grid.price_per_flight[row][i], reuses.series[1].price_per_flight[i]);
 }
 
 TEST(Sweep, BreakEvenIsTheFirstReuseCountAtOrBelowTheTwin) {

@@ -22,7 +22,8 @@ class Ascent : public ::testing::Test {
   // Falcon 9 FT, expendable, with the SES-10 payload: speed to spare for any azimuth from any latitude.
   Vehicle falcon9 = build_vehicle(validation::falcon9_ft(5282, ReuseMode::expendable, 0), catalog, constants).value();
 
-  Mission mission_from(double latitude_deg, std::optional<double> azimuth_deg, std::optional<double> inclination_deg) const {
+  Mission mission_from(double latitude_deg, std::optional<double> azimuth_deg,
+                       std::optional<double> inclination_deg) const {
     Mission m = validation::ses10_mission();
     m.latitude_rad = deg_to_rad(latitude_deg);
     m.launch_azimuth_rad.reset();
@@ -36,11 +37,13 @@ class Ascent : public ::testing::Test {
 // an orbit through a point at latitude phi with inertial azimuth beta has cos i = cos(phi) sin(beta);
 // the inertial azimuth adds the surface speed omega R cos(phi) (east) to a relative velocity along
 // the ground azimuth so that the sum has the orbital speed.
-double expected_inclination_deg(const EarthModel& earth, double latitude_deg, double ground_azimuth_deg, double orbital_speed_mps) {
+double expected_inclination_deg(const EarthModel& earth, double latitude_deg, double ground_azimuth_deg,
+                                double orbital_speed_mps) {
   const double phi = deg_to_rad(latitude_deg), a = deg_to_rad(ground_azimuth_deg);
   const double ve = earth.rotation_rate_radps * earth.radius_m * std::cos(phi);
   // u along (sin a, cos a) (east, north) plus ve east has magnitude V: u^2 + 2 u ve sin a + ve^2 = V^2.
-  const double u = -ve * std::sin(a) + std::sqrt(std::pow(ve * std::sin(a), 2) - ve * ve + orbital_speed_mps * orbital_speed_mps);
+  const double u =
+      -ve * std::sin(a) + std::sqrt(std::pow(ve * std::sin(a), 2) - ve * ve + orbital_speed_mps * orbital_speed_mps);
   const double beta = std::atan2(u * std::sin(a) + ve, u * std::cos(a));
   return rad_to_deg(std::acos(std::cos(phi) * std::sin(beta)));
 }
@@ -54,7 +57,8 @@ TEST_F(Ascent, TheLaunchAzimuthIsFlownFromEveryLatitude) {
       ASSERT_NE(a.outcome, FlightOutcome::crashed) << latitude << " " << azimuth << ": " << a.reason;
       ASSERT_GT(a.final_orbit.semi_major_axis_m, earth.radius_m) << a.reason;
       const double v_orbit = std::sqrt(earth.gravitational_parameter / a.final_orbit.semi_major_axis_m);
-      EXPECT_NEAR(rad_to_deg(a.final_orbit.inclination_rad), expected_inclination_deg(earth, latitude, azimuth, v_orbit), 0.5)
+      EXPECT_NEAR(rad_to_deg(a.final_orbit.inclination_rad),
+                  expected_inclination_deg(earth, latitude, azimuth, v_orbit), 0.5)
           << "latitude " << latitude << " deg, azimuth " << azimuth << " deg";
     }
   }
@@ -67,9 +71,11 @@ TEST_F(Ascent, AnAzimuthFromTheTargetInclinationReachesIt) {
     double latitude_deg, inclination_deg;
   } cases[] = {{28.61, 51.6}, {28.61, 30.0}, {62.93, 98.0}, {62.93, 70.0}, {5.2, 10.0}, {45.0, 135.0}};
   for (const auto& c : cases) {
-    const auto a = simulate_ascent(falcon9, mission_from(c.latitude_deg, std::nullopt, c.inclination_deg), FlightSettings{});
+    const auto a =
+        simulate_ascent(falcon9, mission_from(c.latitude_deg, std::nullopt, c.inclination_deg), FlightSettings{});
     ASSERT_GT(a.final_orbit.semi_major_axis_m, earth.radius_m) << a.reason;
-    EXPECT_NEAR(rad_to_deg(a.final_orbit.inclination_rad), c.inclination_deg, 1.0) << "from " << c.latitude_deg << " deg";
+    EXPECT_NEAR(rad_to_deg(a.final_orbit.inclination_rad), c.inclination_deg, 1.0)
+        << "from " << c.latitude_deg << " deg";
   }
 }
 
@@ -160,12 +166,14 @@ TEST(OrbitFitness, ThePeriapsisPullsTowardARealOrbit) {
   underground.final_altitude_m = higher.final_altitude_m = 640e3;
   underground.final_orbit = {earth.radius_m + 300e3, 0.09, 0.0, -300e3, 900e3};
   higher.final_orbit = {earth.radius_m + 300e3, 0.09, 0.0, 100e3, 900e3};
-  EXPECT_LT(problem::orbit_not_reached_fitness(m, earth, higher), problem::orbit_not_reached_fitness(m, earth, underground));
+  EXPECT_LT(problem::orbit_not_reached_fitness(m, earth, higher),
+            problem::orbit_not_reached_fitness(m, earth, underground));
   // Both within case 3's range: -1e6 (s_a + s_e + s_p) p with s_a <= 2, s_e <= 1, s_p <= 1, p <= 16.
   EXPECT_GE(problem::orbit_not_reached_fitness(m, earth, higher), -1e6 * 4 * 16);
   EXPECT_LT(problem::orbit_not_reached_fitness(m, earth, underground), 0.0);
   m.criterion = OrbitCriterion::thesis;
-  EXPECT_EQ(problem::orbit_not_reached_fitness(m, earth, higher), problem::orbit_not_reached_fitness(m, earth, underground));
+  EXPECT_EQ(problem::orbit_not_reached_fitness(m, earth, higher),
+            problem::orbit_not_reached_fitness(m, earth, underground));
 }
 
 TEST_F(Ascent, TheMecoConstraintOfAReusableAscent) {

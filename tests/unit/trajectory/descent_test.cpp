@@ -26,8 +26,10 @@ double bisect(const std::function<double(double)>& f, double a, double b) {
   const double fa = f(a);
   for (int i = 0; i < 200; ++i) {
     const double m = (a + b) / 2;
-    if ((f(m) < 0) == (fa < 0)) a = m;
-    else b = m;
+    if ((f(m) < 0) == (fa < 0))
+      a = m;
+    else
+      b = m;
   }
   return (a + b) / 2;
 }
@@ -96,7 +98,9 @@ class VacuumReturn : public ::testing::Test {
     const double r = earth.radius_m + kSite_m + mid_height_m;
     return {n * e.thrust_vac_N, n * e.mass_flow_kgps, earth.gravitational_parameter / (r * r)};
   }
-  DescentResult fly() const { return simulate_return(vehicle, mission, falling(h0_m, v0_mps, propellant_kg), plan, FlightSettings{}); }
+  DescentResult fly() const {
+    return simulate_return(vehicle, mission, falling(h0_m, v0_mps, propellant_kg), plan, FlightSettings{});
+  }
   double h0_m = 10e3, v0_mps = 300, propellant_kg = 10e3;
 };
 
@@ -123,7 +127,8 @@ TEST_F(VacuumReturn, SolvedLandingBurnStartFollowsTheRocketEquation) {
   EXPECT_LE(std::abs(d.landing_altitude_m), 1.0);
   EXPECT_LE(d.landing_speed_mps, 5.0);
   const auto eq = engines(1, 2500);
-  const double expected = landing_start_m(eq, h0_m, v0_mps, inert_kg() + propellant_kg, propellant_kg / eq.mass_flow_kgps);
+  const double expected =
+      landing_start_m(eq, h0_m, v0_mps, inert_kg() + propellant_kg, propellant_kg / eq.mass_flow_kgps);
   EXPECT_TRUE(within_relative(d.landing_burn_start_altitude_m - kSite_m, expected, 2e-3));
   EXPECT_GT(d.landing_burn_trials, 0);
 }
@@ -140,7 +145,8 @@ TEST_F(VacuumReturn, ConstantAccelerationLimit) {
   const auto eq = engines(1, 2500);
   const double a_T = eq.thrust_N / (inert_kg() + propellant_kg);
   const double h = d.landing_burn_start_altitude_m - kSite_m;
-  EXPECT_TRUE(within_relative(h, d.landing_burn_start_speed_mps * d.landing_burn_start_speed_mps / (2 * (a_T - eq.g_mps2)), 2e-3));
+  EXPECT_TRUE(within_relative(
+      h, d.landing_burn_start_speed_mps * d.landing_burn_start_speed_mps / (2 * (a_T - eq.g_mps2)), 2e-3));
   EXPECT_TRUE(within_relative(h, (v0_mps * v0_mps + 2 * eq.g_mps2 * h0_m) / (2 * a_T), 2e-3));
 }
 
@@ -149,7 +155,8 @@ TEST_F(VacuumReturn, ReportedLandingBurnStartIsWhereItStarted) {
   const auto d = fly();
   EXPECT_TRUE(d.landing_burn_flown);
   EXPECT_NEAR(d.landing_burn_start_altitude_m, kSite_m + 6000, 1e-2);
-  EXPECT_TRUE(within_relative(d.landing_burn_start_speed_mps, std::sqrt(v0_mps * v0_mps + 2 * engines(1, 8000).g_mps2 * 4000), 1e-4));
+  EXPECT_TRUE(within_relative(d.landing_burn_start_speed_mps,
+                              std::sqrt(v0_mps * v0_mps + 2 * engines(1, 8000).g_mps2 * 4000), 1e-4));
   EXPECT_FALSE(d.reentry_burn_flown);
 }
 
@@ -187,7 +194,8 @@ TEST_F(VacuumReturn, ReentryBurnEndsAtItsTargetSpeed) {
   const double m_s = inert_kg() + propellant_kg;
   const double u_s = std::sqrt(v0_mps * v0_mps + 2 * engines(1, 45e3).g_mps2 * 10e3);  // free fall from 50 to 40 km
   const double t = bisect([&](double x) { return eq.speed_mps(u_s, m_s, x) - 1000; }, 0.0, 30.0);
-  EXPECT_TRUE(within_relative(plan.reentry_start_altitude_m - d.reentry_end_altitude_m, eq.fallen_m(u_s, m_s, t), 1e-3));
+  EXPECT_TRUE(
+      within_relative(plan.reentry_start_altitude_m - d.reentry_end_altitude_m, eq.fallen_m(u_s, m_s, t), 1e-3));
   EXPECT_GT(d.reentry_end_altitude_m, plan.reentry_end_altitude_m);
 }
 
@@ -208,7 +216,8 @@ TEST_F(VacuumReturn, ReentryBurnThatStopsTheStageIsInfeasible) {
   const double m_s = inert_kg() + propellant_kg;
   const double u_s = std::sqrt(v0_mps * v0_mps + 2 * engines(1, 42.5e3).g_mps2 * 5e3);  // free fall from 45 to 40 km
   const double t = eq.time_to_stop_s(u_s, m_s, 60.0);
-  EXPECT_TRUE(within_relative(plan.reentry_start_altitude_m - d.reentry_end_altitude_m, eq.fallen_m(u_s, m_s, t), 1e-3));
+  EXPECT_TRUE(
+      within_relative(plan.reentry_start_altitude_m - d.reentry_end_altitude_m, eq.fallen_m(u_s, m_s, t), 1e-3));
   EXPECT_NEAR(d.landing_altitude_m + kSite_m, d.reentry_end_altitude_m, 1e-6);
 }
 
@@ -226,7 +235,8 @@ TEST_F(VacuumReturn, NoLandingReportsTheNearestMiss) {
   const auto eq = engines(1, 2000);
   const double m_s = inert_kg() + propellant_kg, t_b = propellant_kg / eq.mass_flow_kgps;
   const double h = bisect(
-      [&](double x) { return eq.fallen_m(std::sqrt(v0_mps * v0_mps + 2 * eq.g_mps2 * (h0_m - x)), m_s, t_b) - x; }, 1.0, h0_m);
+      [&](double x) { return eq.fallen_m(std::sqrt(v0_mps * v0_mps + 2 * eq.g_mps2 * (h0_m - x)), m_s, t_b) - x; }, 1.0,
+      h0_m);
   const double impact = eq.speed_mps(std::sqrt(v0_mps * v0_mps + 2 * eq.g_mps2 * (h0_m - h)), m_s, t_b);
   EXPECT_TRUE(within_relative(d.landing_speed_mps, impact, 3e-3)) << d.reason;
   EXPECT_NEAR(d.landing_altitude_m, 0.0, 1.0);
@@ -260,7 +270,8 @@ class AtmosphericReturn : public ::testing::Test {
     const auto f = local_frame(x.r_m);
     const double g = gamma_deg * kPi / 180;
     x.v_mps = earth_rotation_velocity_mps(earth, x.r_m) + speed_mps * (std::cos(g) * f.east + std::sin(g) * f.up);
-    x.mass_kg = s.inert_mass_kg() + std::max(0.0, s.propellant_mass_kg - s.mass_flow_kgps * s.design.burn_time_s) + aboard_kg;
+    x.mass_kg =
+        s.inert_mass_kg() + std::max(0.0, s.propellant_mass_kg - s.mass_flow_kgps * s.design.burn_time_s) + aboard_kg;
     a.first_stage_separation = x;
     return a;
   }

@@ -36,7 +36,9 @@ TEST_F(Propagation, VacuumCoastConservesEnergyAndAngularMomentum) {
   // Above 1000 km the atmosphere is vacuum: a two-body orbit keeps its energy and angular momentum.
   const double r0 = earth.radius_m + 2000e3;
   StateAt s{0.0, Vec3(r0, 0, 0), Vec3(0, 6500, 2000), 1000};
-  const auto energy = [&](const StateAt& x) { return x.v_mps.squaredNorm() / 2 - earth.gravitational_parameter / x.r_m.norm(); };
+  const auto energy = [&](const StateAt& x) {
+    return x.v_mps.squaredNorm() / 2 - earth.gravitational_parameter / x.r_m.norm();
+  };
   const double e0 = energy(s);
   const Vec3 h0 = s.r_m.cross(s.v_mps);
   Phase p = vacuum_phase();

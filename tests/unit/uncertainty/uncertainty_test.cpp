@@ -60,8 +60,9 @@ TEST(Uncertainty, SummaryOfATextbookSet) {
 }
 
 TEST(Uncertainty, SampleDrawsDependOnlyOnSeedAndIndex) {
-  const std::vector<UncertainParameter> p = {{.path = "a", .nominal = 1, .change = 0.1, .change_down = 0.1},
-                                             {.path = "b", .nominal = 1, .change = 0.1, .change_down = 0.1, .distribution = Distribution::normal}};
+  const std::vector<UncertainParameter> p = {
+      {.path = "a", .nominal = 1, .change = 0.1, .change_down = 0.1},
+      {.path = "b", .nominal = 1, .change = 0.1, .change_down = 0.1, .distribution = Distribution::normal}};
   const auto a = draw_sample(p, 3, 42, 17), b = draw_sample(p, 3, 42, 17);
   EXPECT_EQ(a.values, b.values);
   EXPECT_EQ(a.normals, b.normals);
@@ -74,8 +75,10 @@ TEST(Uncertainty, SampleDrawsDependOnlyOnSeedAndIndex) {
 TEST(Uncertainty, DistributionsHaveTheirMoments) {
   constexpr int n = 200000;
   const UncertainParameter uniform{.path = "u", .nominal = 0.5, .change = 0.5, .change_down = 0.5};
-  const UncertainParameter normal{.path = "n", .nominal = 0, .change = 2, .change_down = 2, .distribution = Distribution::normal};  // sd 1
-  const UncertainParameter triangular{.path = "t", .nominal = 0.2, .change = 0.8, .change_down = 0.2, .distribution = Distribution::triangular};
+  const UncertainParameter normal{
+      .path = "n", .nominal = 0, .change = 2, .change_down = 2, .distribution = Distribution::normal};  // sd 1
+  const UncertainParameter triangular{
+      .path = "t", .nominal = 0.2, .change = 0.8, .change_down = 0.2, .distribution = Distribution::triangular};
   std::vector<double> u, z, t;
   for (int i = 0; i < n; ++i) {
     SampleStream s(7, static_cast<std::uint64_t>(i));

@@ -54,7 +54,8 @@ TEST_F(ModelFactorsTest, FactorsOfOneChangeNothingBitForBit) {
     EXPECT_TRUE(same_bits(x.mass_flow_kgps, y.mass_flow_kgps));
     EXPECT_TRUE(same_bits(x.propellant_mass_kg, y.propellant_mass_kg));
     EXPECT_TRUE(same_bits(x.length_m(), y.length_m()));
-    for (std::size_t e = 0; e < kElementCount; ++e) EXPECT_TRUE(same_bits(x.masses[static_cast<Element>(e)], y.masses[static_cast<Element>(e)]));
+    for (std::size_t e = 0; e < kElementCount; ++e)
+      EXPECT_TRUE(same_bits(x.masses[static_cast<Element>(e)], y.masses[static_cast<Element>(e)]));
   }
 }
 
@@ -88,7 +89,8 @@ TEST_F(ModelFactorsTest, IspFactorKeepsTheThrustAndCutsTheMassFlow) {
     const auto &x = a.stages[k], &y = b.stages[k];
     EXPECT_TRUE(within_relative(y.thrust_vac_N, x.thrust_vac_N, 1e-14));
     EXPECT_TRUE(within_relative(y.engine.isp_vac_s, 1.05 * x.engine.isp_vac_s, 1e-14));
-    EXPECT_TRUE(within_relative(y.engine.isp_s(kSeaLevelPressure_Pa), 1.05 * x.engine.isp_s(kSeaLevelPressure_Pa), 1e-13));
+    EXPECT_TRUE(
+        within_relative(y.engine.isp_s(kSeaLevelPressure_Pa), 1.05 * x.engine.isp_s(kSeaLevelPressure_Pa), 1e-13));
     EXPECT_TRUE(within_relative(y.propellant_mass_kg, x.propellant_mass_kg / 1.05, 1e-14));
   }
 }
@@ -118,8 +120,8 @@ TEST_F(ModelFactorsTest, InertMassFactorScalesEveryStageElementAndTheReuseHardwa
   auto c = nominal;
   c.factors.stage_inert_mass = 1.25;
   const auto a = build(nominal), b = build(c);
-  for (auto e : {Element::oxidizer_tank, Element::fuel_tank, Element::engines, Element::interstage, Element::pad_interface,
-                 Element::inert_mass_correction, Element::reuse_hardware})
+  for (auto e : {Element::oxidizer_tank, Element::fuel_tank, Element::engines, Element::interstage,
+                 Element::pad_interface, Element::inert_mass_correction, Element::reuse_hardware})
     EXPECT_TRUE(within_relative(b.stages[0].masses[e], 1.25 * a.stages[0].masses[e], 1e-14)) << element_name(e);
   EXPECT_EQ(b.stages[0].propellant_mass_kg, a.stages[0].propellant_mass_kg);
   // The first stage's inert mass (reuse hardware, 10 % of the rest, included) scales by the factor.
@@ -129,7 +131,8 @@ TEST_F(ModelFactorsTest, InertMassFactorScalesEveryStageElementAndTheReuseHardwa
 
 TEST(ModelFactorsConfig, RangeCheckedAtLoadWithFileAndLine) {
   for (const std::string bad : {"0", "-1", "nan", "inf"}) {
-    const std::string text = "cost { launches_per_year: 10 }\nmodel_factors {\n  isp: 1.0\n  stage_length: " + bad + "\n}\n";
+    const std::string text =
+        "cost { launches_per_year: 10 }\nmodel_factors {\n  isp: 1.0\n  stage_length: " + bad + "\n}\n";
     try {
       // Refused when the file is read (the config's range table) or, at the latest, by the vehicle reader.
       const auto doc = config::Document::parse(text, "f.pbtxt");

@@ -12,11 +12,24 @@ using test::within_relative;
 
 // The Falcon 9 FT of thesis Table 4.1.
 VehicleDesign falcon9(ReuseMode mode) {
-  StageDesign s1{.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 9, .chamber_pressure_Pa = 108e5,
-                 .exit_pressure_Pa = 0.852e5, .diameter_m = 3.66, .exit_diameter_m = 0.988, .burn_time_s = 172,
-                 .coast_time_s = 11, .mixture_ratio = 2.38};
-  StageDesign s2{.kind = StageKind::liquid, .propellant = "LOX_RP1", .engines = 1, .chamber_pressure_Pa = 108e5,
-                 .exit_pressure_Pa = 0.04875e5, .diameter_m = 3.66, .exit_diameter_m = 2.97, .burn_time_s = 346,
+  StageDesign s1{.kind = StageKind::liquid,
+                 .propellant = "LOX_RP1",
+                 .engines = 9,
+                 .chamber_pressure_Pa = 108e5,
+                 .exit_pressure_Pa = 0.852e5,
+                 .diameter_m = 3.66,
+                 .exit_diameter_m = 0.988,
+                 .burn_time_s = 172,
+                 .coast_time_s = 11,
+                 .mixture_ratio = 2.38};
+  StageDesign s2{.kind = StageKind::liquid,
+                 .propellant = "LOX_RP1",
+                 .engines = 1,
+                 .chamber_pressure_Pa = 108e5,
+                 .exit_pressure_Pa = 0.04875e5,
+                 .diameter_m = 3.66,
+                 .exit_diameter_m = 2.97,
+                 .burn_time_s = 346,
                  .mixture_ratio = 2.38};
   VehicleDesign v{.stages = {s1, s2}, .payload_mass_kg = 5282, .reuse = {}};
   v.reuse.mode = mode;
@@ -56,9 +69,11 @@ TEST_F(VehicleAssembly, ReusableFirstStageCarriesTenPercentMoreInertMass) {
   // Table 3.15: RTLS first stage 29 769.0 kg against 27 062.7 kg expendable, a factor 1.1 (section 3.4).
   const auto e = build_vehicle(falcon9(ReuseMode::expendable), catalog, constants);
   const auto r = build_vehicle(falcon9(ReuseMode::rtls), catalog, constants);
-  EXPECT_TRUE(within_relative(r.value().stages[0].inert_mass_kg(), 29769.0 / 27062.7 * e.value().stages[0].inert_mass_kg(), 1e-5));
+  EXPECT_TRUE(within_relative(r.value().stages[0].inert_mass_kg(),
+                              29769.0 / 27062.7 * e.value().stages[0].inert_mass_kg(), 1e-5));
   // Table 6.2: RTLS keeps 17 % of the first stage's propellant; the propellant loaded does not change.
-  EXPECT_TRUE(within_relative(r.value().stages[0].reserved_propellant_kg, 0.17 * r.value().stages[0].propellant_mass_kg, 1e-12));
+  EXPECT_TRUE(within_relative(r.value().stages[0].reserved_propellant_kg, 0.17 * r.value().stages[0].propellant_mass_kg,
+                              1e-12));
   EXPECT_DOUBLE_EQ(r.value().stages[0].propellant_mass_kg, e.value().stages[0].propellant_mass_kg);
 }
 
@@ -74,8 +89,14 @@ TEST_F(VehicleAssembly, StageLengthIsBodyPlusInterstage) {
 
 TEST_F(VehicleAssembly, SolidUpperStageBuilds) {
   auto design = falcon9(ReuseMode::expendable);
-  design.stages[1] = {.kind = StageKind::solid, .propellant = "HTPB", .engines = 1, .chamber_pressure_Pa = 60e5,
-                      .exit_pressure_Pa = 0.1e5, .diameter_m = 3.66, .exit_diameter_m = 1.5, .burn_time_s = 90,
+  design.stages[1] = {.kind = StageKind::solid,
+                      .propellant = "HTPB",
+                      .engines = 1,
+                      .chamber_pressure_Pa = 60e5,
+                      .exit_pressure_Pa = 0.1e5,
+                      .diameter_m = 3.66,
+                      .exit_diameter_m = 1.5,
+                      .burn_time_s = 90,
                       .thrust_vector_control = true};
   const auto v = build_vehicle(design, catalog, constants);
   ASSERT_TRUE(v.feasible()) << v.reason();
@@ -127,7 +148,8 @@ TEST(VehicleWarnings, BottomNozzleWiderThanTheStage) {
   ASSERT_TRUE(wide);
   EXPECT_NE(wide->find("stage 1"), std::string::npos) << *wide;
   EXPECT_EQ(vehicle_warnings(design), std::vector<std::string>{*wide});
-  design.stages.back().exit_diameter_m = 3.7;  // an upper stage's exit is the interstage's business (config), not this one
+  design.stages.back().exit_diameter_m =
+      3.7;  // an upper stage's exit is the interstage's business (config), not this one
   design.stages.front().exit_diameter_m = 0.988;
   EXPECT_FALSE(bottom_nozzle_wider_than_stage(design));
 }

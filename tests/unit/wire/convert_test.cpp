@@ -80,8 +80,11 @@ void expect_problem(const P& p) {
 }
 
 TEST(WireConvert, ProblemRoundTrip) {
-  const ProblemMessage m{.campaign = "c-1", .config_text = "vehicle { stages: 2 }", .model_version = "model-7",
-                         .config_hash = 0x1122334455667788u, .coordinator = "host:42:99"};
+  const ProblemMessage m{.campaign = "c-1",
+                         .config_text = "vehicle { stages: 2 }",
+                         .model_version = "model-7",
+                         .config_hash = 0x1122334455667788u,
+                         .coordinator = "host:42:99"};
   const srlv_wire_Problem s = to_wire(m);
   expect_problem(s);
   expect_problem(from_wire(*Decoded(s, srlv_wire_Problem_desc)));
@@ -127,9 +130,13 @@ void expect_assignment(const A& a) {
 }
 
 TEST(WireConvert, AssignmentRoundTrip) {
-  const AssignmentMessage m{.campaign = "c-2", .evaluator = "host:7", .batch = 11, .chunk = 3,
+  const AssignmentMessage m{.campaign = "c-2",
+                            .evaluator = "host:7",
+                            .batch = 11,
+                            .chunk = 3,
                             .candidates = {{.index = 5, .x = {0.5, 1.5, 2.5}}, {.index = 9, .x = {-4.0}}},
-                            .problem_hash = 0xAABBCCDDu, .owner = 0x0102030405u};
+                            .problem_hash = 0xAABBCCDDu,
+                            .owner = 0x0102030405u};
   const WireAssignment s(m);
   expect_assignment(s.sample);
   expect_assignment(from_wire(*Decoded(s.sample, srlv_wire_Assignment_desc)));
@@ -137,13 +144,30 @@ TEST(WireConvert, AssignmentRoundTrip) {
 
 // Two outcomes whose fields all differ from each other's and from the other fields of their type.
 ResultMessage result_message() {
-  return {.campaign = "c-3", .evaluator = "host:8", .batch = 21, .chunk = 4,
-          .outcomes = {{.index = 2, .objectives = {10.5, 20.5}, .violation = 0.125, .fitness_case = 3,
-                        .price_per_flight = 4321.5, .gtow_kg = 98765.25, .landing = Landing::missed, .seconds = 1.75,
+  return {.campaign = "c-3",
+          .evaluator = "host:8",
+          .batch = 21,
+          .chunk = 4,
+          .outcomes = {{.index = 2,
+                        .objectives = {10.5, 20.5},
+                        .violation = 0.125,
+                        .fitness_case = 3,
+                        .price_per_flight = 4321.5,
+                        .gtow_kg = 98765.25,
+                        .landing = Landing::missed,
+                        .seconds = 1.75,
                         .error = ""},
-                       {.index = 6, .objectives = {}, .violation = 7.5, .fitness_case = 4, .price_per_flight = 11.0,
-                        .gtow_kg = 12.0, .landing = Landing::landed, .seconds = 13.0, .error = "no orbit"}},
-          .problem_hash = 0x5566u, .owner = 0x7788u};
+                       {.index = 6,
+                        .objectives = {},
+                        .violation = 7.5,
+                        .fitness_case = 4,
+                        .price_per_flight = 11.0,
+                        .gtow_kg = 12.0,
+                        .landing = Landing::landed,
+                        .seconds = 13.0,
+                        .error = "no orbit"}},
+          .problem_hash = 0x5566u,
+          .owner = 0x7788u};
 }
 
 template <class O>
@@ -194,8 +218,13 @@ void expect_status(const S& s) {
 }
 
 TEST(WireConvert, StatusRoundTrip) {
-  const StatusMessage m{.evaluator = "host:9", .host = "node-a", .pid = 4242, .capacity = 6, .load = 2,
-                        .model_version = "model-8", .campaign = "c-4"};
+  const StatusMessage m{.evaluator = "host:9",
+                        .host = "node-a",
+                        .pid = 4242,
+                        .capacity = 6,
+                        .load = 2,
+                        .model_version = "model-8",
+                        .campaign = "c-4"};
   const srlv_wire_EvaluatorStatus s = to_wire(m);
   expect_status(s);
   expect_status(from_wire(*Decoded(s, srlv_wire_EvaluatorStatus_desc)));
@@ -219,10 +248,18 @@ void expect_progress(const P& p) {
 }
 
 TEST(WireConvert, ProgressRoundTrip) {
-  const ProgressMessage m{.campaign = "c-5", .state = "running", .generation = 31, .generations = 80,
-                          .evaluations = 2480, .evaluations_per_s = 55.5, .best_fitness = -3.25,
-                          .best_price_per_flight = 6543.5, .best_reaches_orbit = true, .feasible_fraction = 0.875,
-                          .live_evaluators = 3, .best_design = {0.1, 0.2, 0.3},
+  const ProgressMessage m{.campaign = "c-5",
+                          .state = "running",
+                          .generation = 31,
+                          .generations = 80,
+                          .evaluations = 2480,
+                          .evaluations_per_s = 55.5,
+                          .best_fitness = -3.25,
+                          .best_price_per_flight = 6543.5,
+                          .best_reaches_orbit = true,
+                          .feasible_fraction = 0.875,
+                          .live_evaluators = 3,
+                          .best_design = {0.1, 0.2, 0.3},
                           .island_best_fitness = {-3.25, -2.0, -1.5, -1.0}};
   const srlv_wire_Progress s = to_wire(m);
   expect_progress(s);

@@ -18,10 +18,10 @@ namespace srlv {
 struct SlenderBody {
   double length_m = 0;
   double diameter_m = 0;
-  double nose_length_m = 0;          // fairing or nose cone; 0 for a flat (interstage) end
-  double nozzle_exit_area_m2 = 0;    // all nozzles, for the power-on base and the face of base-first flight
-  double roughness_m = 10e-6;        // painted surface (Niskanen: 5-20 um)
-  double grid_fin_axial_coefficient = 0;   // added to the base-first axial force (0: no grid fins)
+  double nose_length_m = 0;               // fairing or nose cone; 0 for a flat (interstage) end
+  double nozzle_exit_area_m2 = 0;         // all nozzles, for the power-on base and the face of base-first flight
+  double roughness_m = 10e-6;             // painted surface (Niskanen: 5-20 um)
+  double grid_fin_axial_coefficient = 0;  // added to the base-first axial force (0: no grid fins)
   // Fraction of the base-first drag left under retro-thrust at C_T >= 1. 1 (no reduction) is the
   // thesis's model (its Missile DATCOM database has no plume effects); supersonic retro-propulsion
   // data suggest about 0.05 for a central nozzle (aerodynamics notes, section 1.5).
@@ -30,10 +30,10 @@ struct SlenderBody {
 
 struct FlowConditions {
   double mach = 0;
-  double reynolds_per_m = 0;         // V / nu
-  double angle_of_attack_rad = 0;    // 0..pi
-  bool thrusting = false;            // power-on base (nose-first) or retro-propulsion (base-first)
-  double thrust_coefficient = 0;     // T / (q S_ref), base-first retro-propulsion
+  double reynolds_per_m = 0;       // V / nu
+  double angle_of_attack_rad = 0;  // 0..pi
+  bool thrusting = false;          // power-on base (nose-first) or retro-propulsion (base-first)
+  double thrust_coefficient = 0;   // T / (q S_ref), base-first retro-propulsion
 };
 
 struct ForceCoefficients {
@@ -48,9 +48,9 @@ ForceCoefficients aerodynamic_coefficients(const SlenderBody& body, const FlowCo
 // Pieces, exposed for their tests.
 double skin_friction_coefficient(double reynolds, double mach, double relative_roughness);
 double cone_wave_drag(double mach, double half_angle_rad);
-double base_drag(double mach);                          // on the base area
-double flat_face_drag(double mach);                     // 0.85 q_stag / q
-double crossflow_drag(double crossflow_mach);           // C_dc, subcritical circular cylinder
+double base_drag(double mach);                 // on the base area
+double flat_face_drag(double mach);            // 0.85 q_stag / q
+double crossflow_drag(double crossflow_mach);  // C_dc, subcritical circular cylinder
 double jorgensen_eta(double fineness);
 
 }  // namespace srlv

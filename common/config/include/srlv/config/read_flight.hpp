@@ -24,7 +24,8 @@ enum class ReturnInputs { read, skip, check };
 
 // With FreeParameters::mid_range (a problem to optimise), free parameters read as the middle of their
 // ranges, placeholders for each candidate's values (DesignSpace::apply).
-FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs = ReturnInputs::read,
+FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design,
+                                ReturnInputs return_inputs = ReturnInputs::read,
                                 FreeParameters free = FreeParameters::refused);
 
 // Refuses (ConfigError, file:line) a problem whose flight lacks something it needs to its end, the

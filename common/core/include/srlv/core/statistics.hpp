@@ -6,9 +6,9 @@
 namespace srlv {
 
 struct ErrorStatistics {
-  double mean_relative_error_pct = 0;      // mu, Eq. 3.35
-  double mean_absolute_error_pct = 0;      // E, Eq. 3.36
-  double standard_deviation_pct = 0;       // sigma, Eq. 3.37
+  double mean_relative_error_pct = 0;  // mu, Eq. 3.35
+  double mean_absolute_error_pct = 0;  // E, Eq. 3.36
+  double standard_deviation_pct = 0;   // sigma, Eq. 3.37
   int samples = 0;
 };
 

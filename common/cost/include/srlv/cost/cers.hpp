@@ -11,10 +11,10 @@
 namespace srlv {
 
 struct Cer {
-  std::string name;                // e.g. "engine"
+  std::string name;  // e.g. "engine"
   double a = 0;
   double b = 0;
-  std::optional<double> se_log;    // standard error of the log fit, for cost bounds; absent where the thesis has none
+  std::optional<double> se_log;  // standard error of the log fit, for cost bounds; absent where the thesis has none
 
   double unit_cost_keur(double unit_mass_kg) const;
   // exp(sigmas SE): the factor on the estimate `sigmas` standard errors of the log fit away (the
@@ -24,7 +24,7 @@ struct Cer {
 
 class CerTable {
  public:
-  static CerTable builtin();  // Table 5.3
+  static CerTable builtin();                    // Table 5.3
   const Cer& get(std::string_view name) const;  // throws InputError for an unknown CER
   const std::vector<Cer>& all() const { return cers_; }
   // The table with every CER's estimate times exp(log_error(cer) SE): the CERs at their bounds

@@ -20,7 +20,7 @@ struct CostItem {
   std::string_view cer;   // a CER of data/cost/cers.csv
   double unit_mass_kg = 0;
   int units = 1;
-  std::size_t stage = 0;  // 0-based: the stage it is priced with
+  std::size_t stage = 0;       // 0-based: the stage it is priced with
   bool vehicle_level = false;  // avionics, power, adapter, fairing, equipment bay
 };
 

@@ -23,7 +23,12 @@ struct CostRange {
   double value = 0;
   double low = 0;
   double high = 0;
-  CostRange& operator+=(const CostRange& o) { value += o.value; low += o.low; high += o.high; return *this; }
+  CostRange& operator+=(const CostRange& o) {
+    value += o.value;
+    low += o.low;
+    high += o.high;
+    return *this;
+  }
 };
 
 struct ItemCost {
@@ -52,17 +57,17 @@ struct CostBreakdown {
   std::vector<ItemCost> items;
   std::vector<StageCost> stages;
   CostRange tfu;
-  CostRange development;              // all of it, with management and product assurance
-  double development_mpa = 0;         // of which M&PA
-  double development_amortized = 0;   // per flight: development / total launches
-  CostRange manufacturing;            // per flight, with M&PA
+  CostRange development;             // all of it, with management and product assurance
+  double development_mpa = 0;        // of which M&PA
+  double development_amortized = 0;  // per flight: development / total launches
+  CostRange manufacturing;           // per flight, with M&PA
   double manufacturing_mpa = 0;
   OperationsCost operations;
-  double recovery = 0;                // per flight
-  double refurbishment = 0;           // per flight
-  double cost_per_flight = 0;         // Eq. 5.9
-  double price_per_flight = 0;        // Eq. 5.10
-  double price_per_kg = 0;            // of payload
+  double recovery = 0;          // per flight
+  double refurbishment = 0;     // per flight
+  double cost_per_flight = 0;   // Eq. 5.9
+  double price_per_flight = 0;  // Eq. 5.10
+  double price_per_kg = 0;      // of payload
 };
 
 // One element's cost on one vehicle from its first-unit cost: the arithmetic price_vehicle applies to
@@ -70,12 +75,12 @@ struct CostBreakdown {
 // built, a reusable first stage's averaged over its flights; refurbishment, section 5.1.4), k EUR of
 // 2015, before the CERs' ranges.
 struct ElementCost {
-  double tfu = 0;                // all units of the element on one vehicle, each at its first-unit cost
-  double development = 0;        // with the development factor, without M&PA
+  double tfu = 0;          // all units of the element on one vehicle, each at its first-unit cost
+  double development = 0;  // with the development factor, without M&PA
   double development_mpa = 0;
-  double manufacturing = 0;      // per flight, without M&PA
+  double manufacturing = 0;  // per flight, without M&PA
   double manufacturing_mpa = 0;
-  double refurbishment = 0;      // per flight, with M&PA (reusable elements)
+  double refurbishment = 0;  // per flight, with M&PA (reusable elements)
 };
 
 class ElementPricer {
@@ -97,14 +102,15 @@ class ElementPricer {
   const CostParameters& p_;
   ReuseMode mode_;
   double development_factor_, manufacturing_factor_;
-  std::vector<Series> series_;  // most elements share a learning series (one unit a vehicle, one production run): each computed once
+  std::vector<Series>
+      series_;  // most elements share a learning series (one unit a vehicle, one production run): each computed once
 };
 
 // What the operations cost of a flight depends on (Tables 5.5-5.6).
 struct OperationsInputs {
-  double gtow_kg = 0;        // M0
-  double payload_kg = 0;     // P
-  double stages = 0;         // N
+  double gtow_kg = 0;     // M0
+  double payload_kg = 0;  // P
+  double stages = 0;      // N
   ReuseMode mode = ReuseMode::expendable;
   double propellant_keur = 0;  // the liquid propellants' cost per flight
 };

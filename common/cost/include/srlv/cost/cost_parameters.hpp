@@ -62,24 +62,24 @@ struct ConventionDifference {
 const std::vector<ConventionDifference>& convention_differences();
 
 struct TransCostFactors {
-  std::optional<double> f1;           // technical development: 1.0 expendable, 1.2 reusable (section 5.1.2)
-  double f3 = 1.0;                    // team experience (section 5.1.2)
-  double f8 = 1.0;                    // country productivity, Table 5.5
-  double fc = 0.7;                    // assembly and integration: Table 5.5's range 0.7-0.85; 0.7 is the thesis's nominal (its
-                                      // sensitivity analysis varies "f_c 0.7 + 0.3"; its chapter-7 operations come out with it)
-  double fv = 0.8;                    // launch vehicle type, Table 5.5
-  double f10_development = 0.8;       // cost engineering, section 5.1.2
-  double f10_manufacturing = 0.8;     // section 5.1.3
-  double f11_development = 0.5;       // commercial venture, section 5.1.2
-  double f11_manufacturing = 0.55;    // section 5.1.3
-  double f11_operations = 0.5;        // Table 5.5
+  std::optional<double> f1;  // technical development: 1.0 expendable, 1.2 reusable (section 5.1.2)
+  double f3 = 1.0;           // team experience (section 5.1.2)
+  double f8 = 1.0;           // country productivity, Table 5.5
+  double fc = 0.7;           // assembly and integration: Table 5.5's range 0.7-0.85; 0.7 is the thesis's nominal (its
+                             // sensitivity analysis varies "f_c 0.7 + 0.3"; its chapter-7 operations come out with it)
+  double fv = 0.8;           // launch vehicle type, Table 5.5
+  double f10_development = 0.8;     // cost engineering, section 5.1.2
+  double f10_manufacturing = 0.8;   // section 5.1.3
+  double f11_development = 0.5;     // commercial venture, section 5.1.2
+  double f11_manufacturing = 0.55;  // section 5.1.3
+  double f11_operations = 0.5;      // Table 5.5
 };
 
 struct CostParameters {
-  double launches_per_year = 20;      // thesis section 6.4 (nominal)
-  int total_launches = 100;           // section 6.4; development is amortised over them
-  int first_stage_reuses = 10;        // flights of each reusable first stage, section 6.4
-  double learning_factor = 0.9;       // p of Eq. 5.5 (Drenthe), manufacturing and operations
+  double launches_per_year = 20;             // thesis section 6.4 (nominal)
+  int total_launches = 100;                  // section 6.4; development is amortised over them
+  int first_stage_reuses = 10;               // flights of each reusable first stage, section 6.4
+  double learning_factor = 0.9;              // p of Eq. 5.5 (Drenthe), manufacturing and operations
   double development_learning_factor = 0.9;  // L_d of Eq. C.5 over a stage's identical units (Drenthe)
   LearningMode learning_mode = LearningMode::average;
   TransCostFactors transcost;
@@ -91,19 +91,19 @@ struct CostParameters {
   double system_test_hardware_t1 = 3.1;          // STH of Eq. C.5
 
   // Operations (Tables 5.5, 5.6)
-  double work_year_eur = 301200;                 // W, EUR per work-year of 2015 (Table 5.5, DESIGN.md errata)
+  double work_year_eur = 301200;                       // W, EUR per work-year of 2015 (Table 5.5, DESIGN.md errata)
   std::optional<double> vehicle_complexity_per_stage;  // Q_N / N: 0.4 expendable, 0.7 reusable (Table 5.5)
-  double public_damage_insurance_keur = 100;     // I, Table 5.5
-  double launch_site_fee_keur = 1220;            // F, Table 5.5
-  double payload_charge_eur_per_kg = 5.51;       // c_PL, Table 5.5
-  double transport_eur_per_kg = 5.365;           // T_S, Table 5.5
-  double subcontracted_share = 0.2;              // S, Table 5.5
+  double public_damage_insurance_keur = 100;           // I, Table 5.5
+  double launch_site_fee_keur = 1220;                  // F, Table 5.5
+  double payload_charge_eur_per_kg = 5.51;             // c_PL, Table 5.5
+  double transport_eur_per_kg = 5.365;                 // T_S, Table 5.5
+  double subcontracted_share = 0.2;                    // S, Table 5.5
 
   // Reuse (section 5.1.4)
   std::optional<double> recovery_fraction;       // of operations cost: DRL 0.5, RTLS 0 (chapter 7)
   std::optional<double> refurbishment_fraction;  // of the average manufacturing cost: 0.5 (section 5.1.4)
 
-  double profit_margin = 0.08;                   // Eq. 5.10
+  double profit_margin = 0.08;  // Eq. 5.10
 
   // Avionics mass split over its cost elements (Table 5.2: comms, data handling, GNC, harness). The
   // thesis's avionics relation (Eq. 3.32) gives one mass; no source splits it, so equal shares.
@@ -112,11 +112,12 @@ struct CostParameters {
   double avionics_share_gnc = 0.25;
   double avionics_share_harness = 0.25;
 
-  std::string currency = "USD";                  // output currency and year (default: as the thesis's tables)
+  std::string currency = "USD";  // output currency and year (default: as the thesis's tables)
   int year = 2018;
 
   CostConvention convention = CostConvention::corrected;
-  std::optional<ConventionSwitches> switches_override;  // one switch at a time (tests, studies); unset: the convention's
+  std::optional<ConventionSwitches>
+      switches_override;  // one switch at a time (tests, studies); unset: the convention's
   ConventionSwitches switches() const { return switches_override.value_or(switches_for(convention)); }
 
   double f1_for(ReuseMode mode) const { return transcost.f1.value_or(mode == ReuseMode::expendable ? 1.0 : 1.2); }
@@ -131,7 +132,8 @@ struct CostParameters {
   }
   // Reusable first stages built over the programme.
   int first_stages_built(ReuseMode mode) const {
-    return mode == ReuseMode::expendable ? total_launches : (total_launches + first_stage_reuses - 1) / first_stage_reuses;
+    return mode == ReuseMode::expendable ? total_launches
+                                         : (total_launches + first_stage_reuses - 1) / first_stage_reuses;
   }
 };
 

@@ -7,7 +7,8 @@
 namespace srlv {
 
 struct ElementDevelopment {
-  double fm1 = 0;   // first flight model, Eq. C.1: the TFU, M/PA being added on top (issue 9; the CERs' TFU holds no M&PA)
+  double fm1 =
+      0;  // first flight model, Eq. C.1: the TFU, M/PA being added on top (issue 9; the CERs' TFU holds no M&PA)
   double eng = 0;   // engineering, DD FM1, Eq. C.3
   double mait = 0;  // manufacturing, assembly, integration and test, FM1 (STH + L_d #HW), Eq. C.5
   double mpa = 0;   // management and product assurance, (MAIT + ENG) M/PA, Eq. C.4

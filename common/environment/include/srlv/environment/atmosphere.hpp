@@ -14,7 +14,7 @@
 namespace srlv {
 
 struct AtmosphereState {
-  double temperature_K = 0;   // kinetic
+  double temperature_K = 0;  // kinetic
   double pressure_Pa = 0;
   double density_kgpm3 = 0;
   double speed_of_sound_mps = 0;

@@ -23,8 +23,8 @@ struct Fitness {
   double violation = 0;
 };
 
-bool better(const Fitness& a, const Fitness& b);    // single objective (the first)
-bool dominates(const Fitness& a, const Fitness& b); // Pareto, with the feasibility rules first
+bool better(const Fitness& a, const Fitness& b);     // single objective (the first)
+bool dominates(const Fitness& a, const Fitness& b);  // Pareto, with the feasibility rules first
 
 struct Bounds {
   Vector lower, upper;
@@ -77,12 +77,12 @@ void check_told(std::size_t told, std::size_t asked, const char* algorithm);
 class Algorithm {
  public:
   virtual ~Algorithm() = default;
-  virtual std::vector<Vector> ask() = 0;                     // the next batch
-  virtual void tell(std::span<const Fitness> fitness) = 0;   // its fitness, in batch order
+  virtual std::vector<Vector> ask() = 0;                    // the next batch
+  virtual void tell(std::span<const Fitness> fitness) = 0;  // its fitness, in batch order
   virtual long generation() const = 0;
   virtual long evaluations() const = 0;
   virtual bool done() const = 0;
-  virtual std::vector<Member> best() const = 0;              // one member, or the Pareto front
+  virtual std::vector<Member> best() const = 0;  // one member, or the Pareto front
 };
 
 // Drives an algorithm to its end with an evaluator; `progress` is called after every generation.

@@ -16,7 +16,7 @@ struct ArchipelagoSettings {
   int islands = 4;
   int migration_interval = 10;  // generations; 0: no migration
   Topology topology = Topology::ring;
-  DeSettings island;            // each island's; island k is seeded with seed + k
+  DeSettings island;  // each island's; island k is seeded with seed + k
   StoppingRules stop;
 };
 

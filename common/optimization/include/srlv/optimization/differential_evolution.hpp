@@ -15,8 +15,8 @@ enum class DeVariant { rand_1_bin, best_1_bin, current_to_best_1_bin, jde };
 struct DeSettings {
   int population = 20;
   DeVariant variant = DeVariant::rand_1_bin;
-  double F = 0.8;    // differential weight
-  double CR = 0.9;   // crossover probability
+  double F = 0.8;   // differential weight
+  double CR = 0.9;  // crossover probability
   std::uint64_t seed = 1;
   StoppingRules stop;
 };

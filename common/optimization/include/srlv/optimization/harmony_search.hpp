@@ -14,11 +14,11 @@
 namespace srlv::optim {
 
 struct IhsSettings {
-  int memory_size = 10;       // HMS
-  double hmcr = 0.85;         // harmony memory consideration rate
+  int memory_size = 10;  // HMS
+  double hmcr = 0.85;    // harmony memory consideration rate
   double par_min = 0.35, par_max = 0.99;
   double bw_min = 1e-5, bw_max = 1.0;
-  int batch = 8;              // improvisations per step
+  int batch = 8;                // improvisations per step
   long improvisations = 10000;  // the schedule's length (NI); also a stopping rule
   std::uint64_t seed = 1;
   StoppingRules stop;

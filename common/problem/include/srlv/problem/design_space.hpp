@@ -45,14 +45,27 @@ class DesignSpace {
  private:
   // What a free parameter sets (the Stage and Reuse fields of config.proto that are Parameters).
   enum class Variable {
-    chamber_pressure, exit_pressure, stage_diameter, exit_diameter, burn_time, coast_time, mixture_ratio, pitch,
-    boostback_time, boostback_pitch, yaw, reentry_start_altitude, reentry_end_altitude, landing_burn_start_altitude,
-    landing_downrange, velocity_reduction_time,
+    chamber_pressure,
+    exit_pressure,
+    stage_diameter,
+    exit_diameter,
+    burn_time,
+    coast_time,
+    mixture_ratio,
+    pitch,
+    boostback_time,
+    boostback_pitch,
+    yaw,
+    reentry_start_altitude,
+    reentry_end_altitude,
+    landing_burn_start_altitude,
+    landing_downrange,
+    velocity_reduction_time,
   };
   struct Entry {
-    int stage;   // -1: the reuse block
-    int field;   // field number in Stage or Reuse
-    int index;   // repeated index, -1 for singular fields
+    int stage;  // -1: the reuse block
+    int field;  // field number in Stage or Reuse
+    int index;  // repeated index, -1 for singular fields
     Variable variable;
   };
   static Variable variable_of(std::string_view field);

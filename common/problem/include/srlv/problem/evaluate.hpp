@@ -57,30 +57,31 @@ struct ProblemInputs {
 enum class InputsOf { fixed_design, problem };
 // What of the flight is read: nothing (a vehicle and its price), the ascent, or the return as well.
 enum class FlightInputsOf { none, ascent, ascent_and_return };
-ProblemInputs read_problem_inputs(const config::Document& doc, InputsOf what, FlightInputsOf flight = FlightInputsOf::ascent_and_return);
+ProblemInputs read_problem_inputs(const config::Document& doc, InputsOf what,
+                                  FlightInputsOf flight = FlightInputsOf::ascent_and_return);
 
 // Which flights an evaluation flies.
 enum class Flights {
-  none,                    // build and price only
-  ascent,                  // the ascent alone
-  ascent_and_return,       // and the first stage's return whenever the vehicle is reusable (the commands)
-  return_after_orbit,      // the return only after an ascent that reached its orbit within its limits (the coupled search)
+  none,                // build and price only
+  ascent,              // the ascent alone
+  ascent_and_return,   // and the first stage's return whenever the vehicle is reusable (the commands)
+  return_after_orbit,  // the return only after an ascent that reached its orbit within its limits (the coupled search)
 };
 
 struct EvaluationOptions {
   Flights flights = Flights::ascent_and_return;
-  bool candidate = false;  // a candidate of the optimiser: design rules, vehicle limits and the
-                           // bottom stage's nozzle within the stage hold (else infeasible) and
-                           // evaluation stops at the first that fails
+  bool candidate = false;                // a candidate of the optimiser: design rules, vehicle limits and the
+                                         // bottom stage's nozzle within the stage hold (else infeasible) and
+                                         // evaluation stops at the first that fails
   bool stop_at_first_violation = false;  // end the ascent at its first path-constraint violation
   bool record_history = false;           // keep the time histories
 };
 
 struct EvaluationOutput {
-  std::string infeasible_reason;          // non-empty: the vehicle was not built, or broke a rule or limit
-  std::optional<Vehicle> vehicle;         // set when built
-  std::optional<CostBreakdown> cost;      // k EUR 2015; set when built
-  double price_per_flight = 0;            // k of the config's currency and year; 0 when not built
+  std::string infeasible_reason;      // non-empty: the vehicle was not built, or broke a rule or limit
+  std::optional<Vehicle> vehicle;     // set when built
+  std::optional<CostBreakdown> cost;  // k EUR 2015; set when built
+  double price_per_flight = 0;        // k of the config's currency and year; 0 when not built
   std::optional<AscentResult> ascent;
   std::optional<DescentResult> descent;
   bool built() const { return vehicle.has_value(); }
@@ -94,6 +95,7 @@ inline EvaluationOutput evaluate(const ProblemInputs& inputs, const EvaluationOp
 // The vehicle limits a built vehicle breaks, the first one's reason (empty: none): lift-off thrust
 // above weight at sea level, with the flight's nozzle flow (a nozzle that separates there has its
 // separated thrust), and LH2 expansion ratios within the engine relations' range.
-std::optional<std::string> vehicle_limit_fault(const Vehicle& vehicle, const VehicleLimits& limits, const NozzleFlowModel& nozzle_flow);
+std::optional<std::string> vehicle_limit_fault(const Vehicle& vehicle, const VehicleLimits& limits,
+                                               const NozzleFlowModel& nozzle_flow);
 
 }  // namespace srlv::problem

@@ -47,9 +47,10 @@ enum class FitnessCase { infeasible_vehicle = 1, path_violation = 2, orbit_not_r
 struct Evaluation {
   optim::Fitness fitness;
   FitnessCase fitness_case = FitnessCase::infeasible_vehicle;
-  double price_per_flight = 0;   // k of the config's currency; 0 when not built
+  double price_per_flight = 0;  // k of the config's currency; 0 when not built
   double gtow_kg = 0;
-  std::optional<bool> landed;    // whether the first stage landed; unset: no return flown (only the coupled mode flies one)
+  std::optional<bool>
+      landed;  // whether the first stage landed; unset: no return flown (only the coupled mode flies one)
   std::string reason;
 };
 
@@ -71,7 +72,8 @@ class LauncherProblem {
 LauncherProblemSettings launcher_settings_of(const config::Document& doc);
 
 // The fitness of an evaluated candidate (the cases above), in the flight it was flown with.
-Evaluation launcher_fitness(const EvaluationOutput& evaluation, const config::FlightInputs& flight, const LauncherProblemSettings& settings);
+Evaluation launcher_fitness(const EvaluationOutput& evaluation, const config::FlightInputs& flight,
+                            const LauncherProblemSettings& settings);
 
 // Case 3 of the piecewise fitness (Eq. 6.3-6.6; with the ORBIT criterion a periapsis score s_p =
 // h_p / h_target in [-1, 1] joins s_a + s_e, so the search is pulled toward real orbits).

@@ -12,9 +12,9 @@ namespace srlv {
 
 // Combustion-chamber properties that ideal rocket theory needs (thesis section 3.1).
 struct ChamberState {
-  double temperature_K = 0;             // T_c
-  double gamma = 0;                     // isentropic exponent of the chamber gas
-  double molar_mass_kg_per_kmol = 0;    // M of the gas phase
+  double temperature_K = 0;           // T_c
+  double gamma = 0;                   // isentropic exponent of the chamber gas
+  double molar_mass_kg_per_kmol = 0;  // M of the gas phase
 };
 
 struct Range {
@@ -47,7 +47,7 @@ struct Propellant {
   double oxidizer_insulation_kg_per_m2 = 0;  // thesis Eq. 3.24
   double fuel_insulation_kg_per_m2 = 0;      // thesis Eq. 3.25
   EngineRelations engine_relations = EngineRelations::hydrocarbon;
-  double oxidizer_price_eur_per_kg = 0;      // 2015 euros, for the operations cost (Table 5.6)
+  double oxidizer_price_eur_per_kg = 0;  // 2015 euros, for the operations cost (Table 5.6)
   double fuel_price_eur_per_kg = 0;
   // Solid propellants.
   double propellant_density_kg_per_m3 = 0;
@@ -77,7 +77,7 @@ class PropellantCatalog {
   // The tables of data/propellants compiled into the program.
   static PropellantCatalog builtin();
   void add(Propellant propellant);
-  void replace(Propellant propellant);  // the one of the same name
+  void replace(Propellant propellant);                 // the one of the same name
   const Propellant& get(std::string_view name) const;  // throws InputError naming the known ones
   const Propellant* find(std::string_view name) const;
   std::vector<std::string> names() const;

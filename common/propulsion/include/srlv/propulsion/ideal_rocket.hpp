@@ -13,8 +13,8 @@ namespace srlv {
 
 // Constants of the propulsion model.
 struct PropulsionConstants {
-  double xi_liquid = 0.92744;  // thrust correction for liquid engines, thesis section 3.5 (Table 3.6)
-  double xi_solid = 0.93630;   // thrust correction for solid motors, thesis section 3.5 (Table 3.5)
+  double xi_liquid = 0.92744;                  // thrust correction for liquid engines, thesis section 3.5 (Table 3.6)
+  double xi_solid = 0.93630;                   // thrust correction for solid motors, thesis section 3.5 (Table 3.5)
   double unused_propellant_fraction = 0.0032;  // K_u of liquid stages, thesis Eq. 3.19 (Castellini [23])
   double sliver_fraction = 0.03;               // SF of solid motors, thesis Eq. 3.13 (upper limit, [43])
 };
@@ -35,13 +35,13 @@ struct NozzleDesign {
 
 // The performance of one engine or motor.
 struct EnginePerformance {
-  double expansion_ratio = 0;              // A_e / A_t
+  double expansion_ratio = 0;  // A_e / A_t
   double throat_area_m2 = 0;
   double throat_diameter_m = 0;
   double exit_area_m2 = 0;
   double exit_pressure_Pa = 0;
-  double chamber_pressure_Pa = 0;          // at full thrust
-  double gamma = 0;                        // the chamber gas's ratio of specific heats (CEA), for the flow inside the nozzle
+  double chamber_pressure_Pa = 0;  // at full thrust
+  double gamma = 0;                // the chamber gas's ratio of specific heats (CEA), for the flow inside the nozzle
   double mass_flow_kgps = 0;
   double characteristic_velocity_mps = 0;  // c*
   double thrust_coefficient = 0;           // C_F (momentum part, without the pressure term)

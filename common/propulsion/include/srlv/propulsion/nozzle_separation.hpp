@@ -39,12 +39,13 @@ enum class OverexpandedThrust {
 
 struct NozzleFlowModel {
   OverexpandedThrust thrust = OverexpandedThrust::separated_flow;
-  double separation_pressure_ratio = kSummerfieldSeparationPressureRatio;  // k, 0 < k < 1 (config `flight.separation_pressure_ratio`)
+  double separation_pressure_ratio =
+      kSummerfieldSeparationPressureRatio;  // k, 0 < k < 1 (config `flight.separation_pressure_ratio`)
 };
 
 // One engine's thrust at an ambient pressure.
 struct AmbientThrust {
-  double thrust_N = 0;               // never negative
+  double thrust_N = 0;  // never negative
   // The flow leaves the wall inside the nozzle: the throttled exit pressure below k p_a (whatever the
   // convention used for the thrust).
   bool separated = false;

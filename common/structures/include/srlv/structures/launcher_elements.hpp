@@ -13,11 +13,11 @@ double interstage_length_m(double nozzle_or_engine_length_m, double diameter_m, 
 double interstage_mass_kg(double interstage_length_m, double diameter_m, bool first_stage);
 
 double fairing_length_m(double diameter_m);                           // Eq. 3.28
-double fairing_mass_kg(double fairing_length_m, double diameter_m);  // Eq. 3.29
+double fairing_mass_kg(double fairing_length_m, double diameter_m);   // Eq. 3.29
 double pad_interface_mass_kg(double diameter_m);                      // Eq. 3.31, first stage
 double avionics_mass_kg(double diameter_m, double vehicle_length_m);  // Eq. 3.32
-double electrical_power_mass_kg(double avionics_mass_kg);            // Eq. 3.33
-double payload_adapter_mass_kg(double payload_mass_kg);              // Eq. 3.34
+double electrical_power_mass_kg(double avionics_mass_kg);             // Eq. 3.33
+double payload_adapter_mass_kg(double payload_mass_kg);               // Eq. 3.34
 
 // The diameter of the smallest circle that holds `engines` nozzle exits of `exit_diameter_m`, laid
 // out on one ring, on a ring around a central nozzle, or on a hexagonal pattern around a central

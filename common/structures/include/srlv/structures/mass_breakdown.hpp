@@ -16,10 +16,10 @@ enum class Element : std::size_t {
   oxidizer_tank,
   fuel_tank,
   pressurant_tank,
-  thermal_protection,     // tank insulation, Eq. 3.24-3.25 (cost part S-SS-THM)
-  intertank,              // Eq. 3.26 (priced as a skirt, S-SS-SKI)
-  thrust_structure,       // thrust cone, S-SS-TRC
-  engines,                // all engines of the stage, Eq. 3.21
+  thermal_protection,  // tank insulation, Eq. 3.24-3.25 (cost part S-SS-THM)
+  intertank,           // Eq. 3.26 (priced as a skirt, S-SS-SKI)
+  thrust_structure,    // thrust cone, S-SS-TRC
+  engines,             // all engines of the stage, Eq. 3.21
   thrust_vector_control,
   pressurization_system,
   pipes,
@@ -31,12 +31,12 @@ enum class Element : std::size_t {
   nozzle,
   igniter,
   // Structures of the launcher assembly that belong to a stage
-  interstage,             // Eq. 3.30; the top stage's is its equipment bay structure
-  pad_interface,          // Eq. 3.31, first stage only
-  reuse_hardware,         // landing legs, grid fins, cold-gas thrusters: section 3.4
+  interstage,      // Eq. 3.30; the top stage's is its equipment bay structure
+  pad_interface,   // Eq. 3.31, first stage only
+  reuse_hardware,  // landing legs, grid fins, cold-gas thrusters: section 3.4
   // Equipment bay of the top stage
-  avionics,               // Eq. 3.32
-  electrical_power,       // Eq. 3.33
+  avionics,          // Eq. 3.32
+  electrical_power,  // Eq. 3.33
   // The mass an inert-mass correction adds under CorrectionAllocation::unpriced: counted in the
   // stage's inert mass, priced by no CER (thesis Eq. 3.18 adds mass; Table 5.2's TVC,
   // pressurisation, pipes, valves and harness have no mass relation).

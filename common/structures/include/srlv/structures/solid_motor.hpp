@@ -21,25 +21,25 @@
 namespace srlv {
 
 struct SolidMotorConstants {
-  double fill_factor = 0.95;                     // FF of Eq. 3.14, Table 6.1
-  double propellant_diameter_fraction = 0.99;    // propellant starts at 99 % of the case diameter, Table 6.1
-  double insulation_thickness_m = 0.003;         // Table 6.1
-  double insulation_density_kg_per_m3 = 850;     // EPDM, Table 6.1 (printed kg/m^1: errata)
-  double wall_safety_factor = 1.4;               // Table 6.1
-  double case_density_kg_per_m3 = 2200;          // carbon-fibre composite, Table 6.1
-  double case_allowable_stress_Pa = 800e6;       // carbon-fibre composite, Table 6.1
-  double convergent_half_angle_deg = 30;         // beta, Table 6.1
-  double divergent_half_angle_deg = 15;          // theta_n, Table 6.1
+  double fill_factor = 0.95;                   // FF of Eq. 3.14, Table 6.1
+  double propellant_diameter_fraction = 0.99;  // propellant starts at 99 % of the case diameter, Table 6.1
+  double insulation_thickness_m = 0.003;       // Table 6.1
+  double insulation_density_kg_per_m3 = 850;   // EPDM, Table 6.1 (printed kg/m^1: errata)
+  double wall_safety_factor = 1.4;             // Table 6.1
+  double case_density_kg_per_m3 = 2200;        // carbon-fibre composite, Table 6.1
+  double case_allowable_stress_Pa = 800e6;     // carbon-fibre composite, Table 6.1
+  double convergent_half_angle_deg = 30;       // beta, Table 6.1
+  double divergent_half_angle_deg = 15;        // theta_n, Table 6.1
   // R_u of Eq. 3.16 over the throat radius: 0.382, the downstream throat curvature of a Rao bell
   // (Sutton and Biblarz, section 3.4). Not in the thesis.
   double throat_curvature_radius_ratio = 0.382;
-  double bell_length_fraction = 0.8;             // 80 % bell against the 15 degree cone (Rao)
+  double bell_length_fraction = 0.8;  // 80 % bell against the 15 degree cone (Rao)
   // Project assumptions, not in the thesis (van Kesteren's relations are not public): a
   // carbon-phenolic liner of about 10 mm at 1450 kg/m^3 with its structural shell, 15 kg/m^2; and a
   // pyrogen igniter of 0.1 % of the propellant mass.
   double nozzle_areal_density_kg_per_m2 = 15.0;
   double igniter_mass_fraction = 0.001;
-  double inert_mass_correction = 1.3;            // van Kesteren, thesis Table 3.7
+  double inert_mass_correction = 1.3;  // van Kesteren, thesis Table 3.7
 };
 
 struct SolidMotorInput {
@@ -58,13 +58,13 @@ struct SolidMotorSizing {
   double convergent_length_m = 0;  // Eq. 3.15
   double divergent_length_m = 0;   // Eq. 3.16 with the bell correction
   double case_wall_thickness_m = 0;
-  MassBreakdown masses;            // case, insulation, nozzle, igniter, TVC (uncorrected)
+  MassBreakdown masses;  // case, insulation, nozzle, igniter, TVC (uncorrected)
 };
 
-double convergent_length_m(double diameter_m, double throat_diameter_m, double half_angle_rad);         // Eq. 3.15
+double convergent_length_m(double diameter_m, double throat_diameter_m, double half_angle_rad);  // Eq. 3.15
 double conical_divergent_length_m(double exit_diameter_m, double throat_diameter_m, double curvature_radius_m,
-                                   double half_angle_rad);                                              // Eq. 3.16
-double gimbal_mass_kg(double thrust_N, double chamber_pressure_Pa);                                     // Akin
+                                  double half_angle_rad);            // Eq. 3.16
+double gimbal_mass_kg(double thrust_N, double chamber_pressure_Pa);  // Akin
 
 SolidMotorSizing size_solid_motor(const SolidMotorInput& in, const SolidMotorConstants& c);
 

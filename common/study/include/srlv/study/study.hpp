@@ -36,7 +36,8 @@ StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
                      const std::function<std::string(const std::string& path)>& read_base);
 
 // Applies one override to `config` (see study.proto); throws ConfigError(file, line, path, why).
-void apply_override(config::Config& config, const std::string& path, const std::string& value, bool remove, const std::string& file, int line);
+void apply_override(config::Config& config, const std::string& path, const std::string& value, bool remove,
+                    const std::string& file, int line);
 
 // The number at a path of the override syntax (a numeric field, or a design parameter's fixed
 // value), absent when the config does not set it; a path that names no number is a ConfigError.
@@ -44,7 +45,8 @@ struct ConfigNumber {
   double value = 0;
   bool integer = false;  // an integer field (engines, total_launches ...)
 };
-std::optional<ConfigNumber> number_at(const config::Config& config, const std::string& path, const std::string& file, int line);
+std::optional<ConfigNumber> number_at(const config::Config& config, const std::string& path, const std::string& file,
+                                      int line);
 
 // Sets the number at `path` through apply_override (an integer field takes the nearest integer).
 void set_number(config::Config& config, const std::string& path, double value, const std::string& file, int line);

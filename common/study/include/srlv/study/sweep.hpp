@@ -48,8 +48,8 @@ struct SweepSeries {
 };
 
 struct Sweep {
-  std::string parameter;  // the config field swept, e.g. "cost.first_stage_reuses"
-  std::string axis_label; // with its unit, for plots
+  std::string parameter;   // the config field swept, e.g. "cost.first_stage_reuses"
+  std::string axis_label;  // with its unit, for plots
   std::vector<double> values;
   std::vector<SweepSeries> series;
 };

@@ -6,7 +6,7 @@
 namespace srlv {
 
 struct OrbitalElements {
-  double semi_major_axis_m = 0;   // negative for a hyperbola
+  double semi_major_axis_m = 0;  // negative for a hyperbola
   double eccentricity = 0;
   double inclination_rad = 0;
   double periapsis_altitude_m = 0;

@@ -29,9 +29,9 @@ enum class Attitude {
 };
 
 struct PitchProgram {
-  std::vector<double> times_s;    // from the phase's start
+  std::vector<double> times_s;  // from the phase's start
   std::vector<double> pitch_rad;
-  double at(double t_s) const;    // linear between points, held beyond them
+  double at(double t_s) const;  // linear between points, held beyond them
 };
 
 // The ascent's lateral guidance: the target orbit plane, through the Earth's centre and the launch
@@ -41,7 +41,7 @@ struct PitchProgram {
 // surface speed across the plane at lift-off) to zero by the end of the burn. Without the yaw the
 // orbit ends up to 0.6 deg off the plane: gravity turns the out-of-plane motion over the ascent.
 struct GuidancePlane {
-  Vec3 normal = Vec3::UnitZ();    // inertial, unit
+  Vec3 normal = Vec3::UnitZ();  // inertial, unit
   double target_speed_mps = 7800;
   double gravitational_parameter = EarthModel{}.gravitational_parameter;  // m^3/s^2
 };
@@ -52,18 +52,18 @@ Vec3 guidance_heading(const GuidancePlane& plane, const Vec3& r_m, const Vec3& v
 
 struct Phase {
   std::string name;
-  int engines = 0;                // burning engines (0: coast)
+  int engines = 0;  // burning engines (0: coast)
   const EnginePerformance* engine = nullptr;
   double throttle = 1.0;
   Attitude attitude = Attitude::prograde;
   PitchProgram pitch;
   double start_time_s = 0;
   double fixed_pitch_rad = 0;
-  double heading_rad = 0;         // fixed attitude's heading
-  GuidancePlane guidance;         // pitch program: the plane it flies into
+  double heading_rad = 0;  // fixed attitude's heading
+  GuidancePlane guidance;  // pitch program: the plane it flies into
   SlenderBody body;
   double end_time_s = std::numeric_limits<double>::infinity();
-  double min_mass_kg = 0;         // the propellant of this phase is spent
+  double min_mass_kg = 0;                    // the propellant of this phase is spent
   std::vector<double> descending_through_m;  // terminal altitude crossings, downward
   std::vector<double> ascending_through_m;   // and upward
   bool stop_when_vertical_speed_rises_through_zero = false;
@@ -71,7 +71,7 @@ struct Phase {
   // Terminal when the specific orbital energy v^2/2 - mu/r rises through this value (top-stage
   // cutoff at the target semi-major axis); NaN: no such event.
   double cutoff_specific_energy_Jpkg = std::numeric_limits<double>::quiet_NaN();
-  double ground_altitude_m = 0;   // terminal when reached going down
+  double ground_altitude_m = 0;  // terminal when reached going down
   PathLimits limits;
   bool heat_flux_constrained = false;
 };
@@ -102,13 +102,24 @@ struct PropagationContext {
   double site_longitude_rad = 0;
 };
 
-enum class StopReason { end_time, propellant, descending_altitude, ascending_altitude, vertical_speed_zero, target_energy, speed_below, ground,
-                        violation, failure, non_finite };
+enum class StopReason {
+  end_time,
+  propellant,
+  descending_altitude,
+  ascending_altitude,
+  vertical_speed_zero,
+  target_energy,
+  speed_below,
+  ground,
+  violation,
+  failure,
+  non_finite
+};
 
 struct PhaseStop {
   StopReason reason = StopReason::failure;
-  int altitude_index = -1;   // which crossing, for the altitude reasons
-  std::string message;       // for failures
+  int altitude_index = -1;  // which crossing, for the altitude reasons
+  std::string message;      // for failures
 };
 
 // What a sequence of phases accumulates.
@@ -120,7 +131,8 @@ struct FlightRecord {
   std::vector<PhaseHistory>* history = nullptr;  // null: no history
 };
 
-FlightConditions flight_conditions(const Phase& phase, const PropagationContext& context, double t_s, const Vec3& r, const Vec3& v, double m);
+FlightConditions flight_conditions(const Phase& phase, const PropagationContext& context, double t_s, const Vec3& r,
+                                   const Vec3& v, double m);
 
 // Integrates `state` through `phase` until a terminal event; updates the record.
 PhaseStop propagate(const Phase& phase, const PropagationContext& context, StateAt& state, FlightRecord& record);

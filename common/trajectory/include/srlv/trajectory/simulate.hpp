@@ -23,7 +23,7 @@
 namespace srlv {
 
 struct AscentThrottle {
-  double fraction = 1.0;       // of full thrust (first stage)
+  double fraction = 1.0;  // of full thrust (first stage)
   double from_altitude_m = 0;
   double to_altitude_m = 0;
 };
@@ -41,8 +41,10 @@ inline PathLimits descent_limits() { return {200e3, 20.0, 0.0, 0.0}; }
 
 // When the target orbit counts as reached (README, "Conventions where the thesis is wrong").
 enum class OrbitCriterion {
-  orbit,   // e < 1; periapsis and apoapsis altitudes within the tolerance of the target; inclination within its tolerance
-  thesis,  // REQ-TR-001..003 as printed: final altitude within the tolerance, e below max_eccentricity (accepts a suborbital arc)
+  orbit,   // e < 1; periapsis and apoapsis altitudes within the tolerance of the target; inclination within its
+           // tolerance
+  thesis,  // REQ-TR-001..003 as printed: final altitude within the tolerance, e below max_eccentricity (accepts a
+           // suborbital arc)
 };
 
 // How the top stage ends its burn.
@@ -57,14 +59,14 @@ struct Mission {
   double site_altitude_m = 0;
   std::optional<double> launch_azimuth_rad;  // clockwise from north; unset: from the target inclination
   double initial_flight_path_angle_rad = 89.5 * 3.14159265358979323846 / 180.0;
-  double initial_speed_mps = 1.0;            // relative to the ground, Table 6.3
+  double initial_speed_mps = 1.0;                 // relative to the ground, Table 6.3
   std::optional<double> fairing_jettison_time_s;  // unset: at the top stage's ignition
   AscentThrottle throttle{0.8, 3000, 15000};      // section 4.4: 80 % from 3 to 15 km
   double target_altitude_m = 0;
   std::optional<double> target_inclination_rad;
-  double max_eccentricity = 0.1;              // THESIS criterion, REQ-TR-002
+  double max_eccentricity = 0.1;  // THESIS criterion, REQ-TR-002
   OrbitCriterion criterion = OrbitCriterion::orbit;
-  double altitude_tolerance = 0.03;           // fraction of the target altitude, REQ-TR-001
+  double altitude_tolerance = 0.03;  // fraction of the target altitude, REQ-TR-001
   double inclination_tolerance_rad = 1.0 * 3.14159265358979323846 / 180.0;  // REQ-TR-003
   UpperStageCutoff cutoff = UpperStageCutoff::target_energy;
   // Section 4.3: for reusable vehicles the MECO altitude must exceed the MECO downrange distance
@@ -78,14 +80,14 @@ struct Mission {
 
 struct ReturnPlan {
   ReuseMode mode = ReuseMode::expendable;
-  int boostback_engines = 3;     // Falcon 9 practice (thesis section 4.4 uses 3 for re-entry)
+  int boostback_engines = 3;  // Falcon 9 practice (thesis section 4.4 uses 3 for re-entry)
   int reentry_engines = 3;
   int landing_engines = 1;
   double landing_throttle = 1.0;
   double boostback_time_s = 0;
   double boostback_pitch_rad = 190.0 * 3.14159265358979323846 / 180.0;  // section 4.2
   double yaw_rad = 0;
-  double velocity_reduction_time_s = 0;   // DRL: retrograde burn right after separation (recommendation 10.1)
+  double velocity_reduction_time_s = 0;  // DRL: retrograde burn right after separation (recommendation 10.1)
   double reentry_start_altitude_m = 70e3;
   double reentry_end_altitude_m = 40e3;
   // The re-entry burn also ends when the relative speed falls to this (unset: at its end altitude only).
@@ -95,7 +97,7 @@ struct ReturnPlan {
   double landing_burn_start_min_m = 500;
   double landing_burn_start_max_m = 15000;
   std::optional<double> landing_downrange_m;  // DRL target distance from the launch site; unset: none
-  double grid_fin_axial_coefficient = 0;  // added to the base-first axial force
+  double grid_fin_axial_coefficient = 0;      // added to the base-first axial force
   double retro_propulsion_drag_floor = 1.0;   // drag left under retro-thrust; see SlenderBody::retro_drag_floor
   PathLimits descent = descent_limits();
 };
@@ -122,8 +124,8 @@ struct LandingRequirements {
 
 enum class FlightOutcome {
   orbit_reached,
-  orbit_not_reached,       // propellant spent before the target orbit (still a flown trajectory)
-  crashed,                 // hit the ground during the ascent
+  orbit_not_reached,  // propellant spent before the target orbit (still a flown trajectory)
+  crashed,            // hit the ground during the ascent
   integrator_failure,
   non_finite_state,
 };
@@ -169,10 +171,10 @@ struct AscentResult {
   double max_axial_acceleration_g = 0;
   double final_time_s = 0, final_altitude_m = 0;  // at the top stage's engine cutoff
   OrbitalElements final_orbit;
-  double launch_azimuth_rad = 0;              // ground-relative heading at lift-off, clockwise from north
-  double propellant_left_kg = 0;              // the top stage's usable propellant left at cutoff
-  bool orbit_reached = false;                 // by the mission's criterion
-  std::vector<Violation> violations;      // the first of each kind, in time order
+  double launch_azimuth_rad = 0;                  // ground-relative heading at lift-off, clockwise from north
+  double propellant_left_kg = 0;                  // the top stage's usable propellant left at cutoff
+  bool orbit_reached = false;                     // by the mission's criterion
+  std::vector<Violation> violations;              // the first of each kind, in time order
   std::optional<StateAt> first_stage_separation;  // the first stage after its coast, for the return
   double first_stage_separation_mass_kg = 0;
   long rhs_evaluations = 0;
@@ -181,12 +183,12 @@ struct AscentResult {
 
 // How a return ended.
 enum class ReturnEnd {
-  stopped,               // the landing burn stopped the fall, landing_altitude_m above the target
-  touchdown,             // the stage reached the ground with its landing burn on, at landing_speed_mps
-  ran_dry,               // a burn ran out of propellant before the fall was stopped: infeasible
-  reentry_burn_stopped,  // the re-entry burn stopped the fall (the stage would climb): infeasible
+  stopped,                     // the landing burn stopped the fall, landing_altitude_m above the target
+  touchdown,                   // the stage reached the ground with its landing burn on, at landing_speed_mps
+  ran_dry,                     // a burn ran out of propellant before the fall was stopped: infeasible
+  reentry_burn_stopped,        // the re-entry burn stopped the fall (the stage would climb): infeasible
   ground_before_landing_burn,  // the stage reached the ground before its landing burn
-  not_flown,             // no separation state, or the integration failed
+  not_flown,                   // no separation state, or the integration failed
 };
 const char* return_end_name(ReturnEnd e);
 
@@ -199,15 +201,15 @@ struct DescentResult {
   double boostback_time_s = 0, reentry_start_altitude_m = 0, reentry_end_altitude_m = 0;
   double reentry_start_speed_mps = 0, reentry_end_speed_mps = 0;  // relative to the ground
   double landing_burn_start_altitude_m = 0, landing_burn_start_speed_mps = 0;
-  int landing_burn_trials = 0;         // landing burns flown by the start-altitude solver (0: fixed start)
-  double landing_altitude_m = 0;       // above the landing target's altitude
+  int landing_burn_trials = 0;    // landing burns flown by the start-altitude solver (0: fixed start)
+  double landing_altitude_m = 0;  // above the landing target's altitude
   double landing_speed_mps = 0;
-  double landing_distance_m = 0;       // from the target (RTLS: the launch site; DRL: the target downrange; NaN: no target)
-  double landing_downrange_m = 0;      // from the launch site
+  double landing_distance_m = 0;   // from the target (RTLS: the launch site; DRL: the target downrange; NaN: no target)
+  double landing_downrange_m = 0;  // from the launch site
   double max_dynamic_pressure_Pa = 0;
   double max_axial_acceleration_g = 0;
   double propellant_left_kg = 0;
-  bool landed = false;                 // REQ-TR-004..006 all met
+  bool landed = false;  // REQ-TR-004..006 all met
   std::vector<Violation> violations;
   long rhs_evaluations = 0;
   std::vector<PhaseHistory> history;

@@ -55,8 +55,8 @@ DesignOutcome evaluate_design(const config::Document& doc, const CerTable& cers,
 
 // The config with the parameters at `values` (ConfigError at the parameter's line when a value is
 // refused by the reader, e.g. a fraction above 1).
-config::Config with_values(const config::Config& base, const std::vector<ParameterSource>& parameters, const std::vector<double>& values,
-                           const std::string& file);
+config::Config with_values(const config::Config& base, const std::vector<ParameterSource>& parameters,
+                           const std::vector<double>& values, const std::string& file);
 
 // Does the vehicle depend on any of the parameters (anything outside the cost block)?
 bool vehicle_depends_on(const std::vector<ParameterSource>& parameters);

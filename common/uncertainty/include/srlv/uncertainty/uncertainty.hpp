@@ -25,12 +25,12 @@ enum class Distribution {
 
 // One uncertain parameter, its range resolved against its nominal value.
 struct UncertainParameter {
-  std::string path;          // the config field, e.g. "cost.transcost.fc"
-  double nominal = 0;        // the design's value (or the model's default)
-  double change = 0;         // as given: > 0, a fraction of nominal when relative
-  double change_down = 0;    // as given, the minus side's (= change unless set)
+  std::string path;        // the config field, e.g. "cost.transcost.fc"
+  double nominal = 0;      // the design's value (or the model's default)
+  double change = 0;       // as given: > 0, a fraction of nominal when relative
+  double change_down = 0;  // as given, the minus side's (= change unless set)
   bool relative = false;
-  bool one_sided = false;    // only + change: the range [nominal, high]
+  bool one_sided = false;  // only + change: the range [nominal, high]
   Distribution distribution = Distribution::uniform;
 
   double high() const { return nominal + (relative ? change * nominal : change); }
@@ -54,8 +54,8 @@ double change_pct(double x, double x0);
 class SampleStream {
  public:
   SampleStream(std::uint64_t seed, std::uint64_t index);
-  double uniform();        // in [0, 1), 53 random bits
-  double open_uniform();   // in (0, 1)
+  double uniform();          // in [0, 1), 53 random bits
+  double open_uniform();     // in (0, 1)
   double standard_normal();  // Box-Muller, one of the pair
  private:
   std::mt19937_64 engine_;
@@ -72,7 +72,8 @@ struct SampleDraw {
   std::vector<double> values;   // per parameter
   std::vector<double> normals;  // extra standard normals
 };
-SampleDraw draw_sample(std::span<const UncertainParameter> parameters, std::size_t extra_normals, std::uint64_t seed, std::uint64_t index);
+SampleDraw draw_sample(std::span<const UncertainParameter> parameters, std::size_t extra_normals, std::uint64_t seed,
+                       std::uint64_t index);
 
 // Statistics of a set of results: mean, sample standard deviation (n - 1), and the 5th, 50th and
 // 95th percentiles (linear between order statistics, Hyndman and Fan's type 7, as R and NumPy's

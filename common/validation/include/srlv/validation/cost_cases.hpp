@@ -18,7 +18,8 @@ VehicleModelConstants falcon9_cost_constants(VehicleModelConstants constants);
 
 // Tables 5.10-5.11 and section 5.2's figures under THESIS, then CORRECTED; then section 7.1's
 // calibration designs (issue 9) under each.
-std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propellants, const VehicleModelConstants& constants);
+std::vector<ValidationTable> falcon9_cost_tables(const PropellantCatalog& propellants,
+                                                 const VehicleModelConstants& constants);
 
 // One design of section 7.1 from its GTOW and TFUs (k USD FY2018): operations, amortised development
 // and average manufacturing, every element taken as one unit a vehicle (right for the one-engine
@@ -33,6 +34,7 @@ struct CalibrationCost {
   int engines_stage1 = 1;
   double operations_kusd = 0, development_amortized_kusd = 0, manufacturing_kusd = 0;
 };
-CalibrationCost calibration_case(const CalibrationInputs& inputs, CostConvention convention, const PropellantCatalog& propellants);
+CalibrationCost calibration_case(const CalibrationInputs& inputs, CostConvention convention,
+                                 const PropellantCatalog& propellants);
 
 }  // namespace srlv::validation

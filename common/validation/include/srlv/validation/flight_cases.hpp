@@ -7,8 +7,10 @@
 
 namespace srlv::validation {
 
-Mission ses10_mission();    // Table 4.1: KSC LC-39A, 85 deg, 89.5 deg, fairing at 169 s, 80 % from 3 to 15 km, pitch points
-ReturnPlan ses10_plan();    // section 4.4: DRL, re-entry 72 -> 38.5 km on 3 engines, landing on 1, start solved; grid fins
+Mission
+ses10_mission();  // Table 4.1: KSC LC-39A, 85 deg, 89.5 deg, fairing at 169 s, 80 % from 3 to 15 km, pitch points
+ReturnPlan
+ses10_plan();  // section 4.4: DRL, re-entry 72 -> 38.5 km on 3 engines, landing on 1, start solved; grid fins
 
 struct Ses10Flight {
   Vehicle vehicle;

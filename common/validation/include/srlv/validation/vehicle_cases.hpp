@@ -16,9 +16,9 @@
 namespace srlv::validation {
 
 struct Comparison {
-  std::string case_name;                // e.g. "Merlin 1D"
-  std::optional<double> actual;         // literature; absent where the thesis has none
-  double thesis = 0;                    // the thesis's model value
+  std::string case_name;         // e.g. "Merlin 1D"
+  std::optional<double> actual;  // literature; absent where the thesis has none
+  double thesis = 0;             // the thesis's model value
   double ours = 0;
 };
 
@@ -30,7 +30,7 @@ struct Figure {
 };
 
 struct ValidationTable {
-  std::string title;  // e.g. "Table 3.4: liquid rocket engine propulsion"
+  std::string title;             // e.g. "Table 3.4: liquid rocket engine propulsion"
   std::string statistics_table;  // e.g. "3.6", empty when the thesis gives none
   std::vector<Figure> figures;
   std::string note;  // what a reader should know to read the comparison
@@ -44,7 +44,8 @@ std::optional<ErrorStatistics> our_statistics(const Figure& figure);
 
 ValidationTable solid_motor_propulsion(const PropellantCatalog& propellants, const VehicleModelConstants& constants);
 ValidationTable liquid_engine_propulsion(const PropellantCatalog& propellants, const VehicleModelConstants& constants);
-ValidationTable liquid_engine_length_and_mass(const PropellantCatalog& propellants, const VehicleModelConstants& constants);
+ValidationTable liquid_engine_length_and_mass(const PropellantCatalog& propellants,
+                                              const VehicleModelConstants& constants);
 // Stage length and inert mass before the 1.31862 correction (the thesis's Table 3.10 is uncorrected,
 // Table 3.11's mu of -24.2 % is what the correction removes). Lower stages include their interstage;
 // the top stages are bare stages (their equipment bay belongs to a vehicle).
@@ -58,6 +59,7 @@ ValidationTable reusable_falcon9(const PropellantCatalog& propellants, const Veh
 VehicleDesign falcon9_ft(double payload_kg, ReuseMode mode, double reserved_fraction);
 ReuseMode reuse_mode_named(const std::string& name);  // "EXPENDABLE", "RTLS", "DRL"
 
-std::vector<ValidationTable> all_vehicle_tables(const PropellantCatalog& propellants, const VehicleModelConstants& constants);
+std::vector<ValidationTable> all_vehicle_tables(const PropellantCatalog& propellants,
+                                                const VehicleModelConstants& constants);
 
 }  // namespace srlv::validation

@@ -17,15 +17,15 @@ enum class ReuseMode { expendable, rtls, drl };
 
 struct StageDesign {
   StageKind kind = StageKind::liquid;
-  std::string propellant;       // a name of the PropellantCatalog, e.g. "LOX_RP1"
+  std::string propellant;  // a name of the PropellantCatalog, e.g. "LOX_RP1"
   int engines = 1;
   double chamber_pressure_Pa = 0;
   double exit_pressure_Pa = 0;
   double diameter_m = 0;
   double exit_diameter_m = 0;
-  double burn_time_s = 0;       // a reusable first stage: the time to burn all its propellant
+  double burn_time_s = 0;  // a reusable first stage: the time to burn all its propellant
   double coast_time_s = 0;
-  double mixture_ratio = 0;     // O/F by mass, liquid stages
+  double mixture_ratio = 0;            // O/F by mass, liquid stages
   bool thrust_vector_control = false;  // solid motors; liquid engines always gimbal
 };
 
@@ -67,10 +67,12 @@ struct VehicleModelConstants {
   // With CorrectionAllocation::equipment, the shares of the added mass. No source gives this split:
   // equal shares over the equipment that the liquid-stage relations leave out, and, for a solid
   // motor, its harness, the one element of Table 5.1 its relations leave out.
-  std::vector<EquipmentShare> liquid_equipment = {
-      {Element::thrust_vector_control, 1.0 / 6}, {Element::pressurization_system, 1.0 / 6},
-      {Element::pressurant_tank, 1.0 / 6},       {Element::pipes, 1.0 / 6},
-      {Element::valves, 1.0 / 6},                {Element::stage_harness, 1.0 / 6}};
+  std::vector<EquipmentShare> liquid_equipment = {{Element::thrust_vector_control, 1.0 / 6},
+                                                  {Element::pressurization_system, 1.0 / 6},
+                                                  {Element::pressurant_tank, 1.0 / 6},
+                                                  {Element::pipes, 1.0 / 6},
+                                                  {Element::valves, 1.0 / 6},
+                                                  {Element::stage_harness, 1.0 / 6}};
   std::vector<EquipmentShare> solid_equipment = {{Element::stage_harness, 1.0}};
 };
 

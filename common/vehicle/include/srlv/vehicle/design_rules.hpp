@@ -14,8 +14,8 @@ namespace srlv {
 
 // A design value that breaks a rule, with the config field it belongs to.
 struct DesignFault {
-  int stage = -1;      // 0-based index of the stage, -1 for the reuse block
-  std::string field;   // the config's field name, e.g. "exit_diameter_m"
+  int stage = -1;     // 0-based index of the stage, -1 for the reuse block
+  std::string field;  // the config's field name, e.g. "exit_diameter_m"
   std::string message;
 };
 

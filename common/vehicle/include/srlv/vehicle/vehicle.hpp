@@ -19,14 +19,14 @@ namespace srlv {
 
 struct Stage {
   StageDesign design;
-  EnginePerformance engine;        // one engine or motor
-  double thrust_vac_N = 0;         // all engines
-  double mass_flow_kgps = 0;       // all engines
-  double propellant_mass_kg = 0;   // loaded, with K_u or the sliver
+  EnginePerformance engine;           // one engine or motor
+  double thrust_vac_N = 0;            // all engines
+  double mass_flow_kgps = 0;          // all engines
+  double propellant_mass_kg = 0;      // loaded, with K_u or the sliver
   double reserved_propellant_kg = 0;  // of it, kept for the return of a reusable first stage
-  double body_length_m = 0;        // tanks and engine (Eq. 3.17) or motor (Eq. 3.11)
-  double interstage_length_m = 0;  // Eq. 3.27; the top stage: its equipment bay
-  double nozzle_length_m = 0;      // liquid: engine length (Eq. 3.20); solid: convergent + divergent
+  double body_length_m = 0;           // tanks and engine (Eq. 3.17) or motor (Eq. 3.11)
+  double interstage_length_m = 0;     // Eq. 3.27; the top stage: its equipment bay
+  double nozzle_length_m = 0;         // liquid: engine length (Eq. 3.20); solid: convergent + divergent
   MassBreakdown masses;
 
   double length_m() const { return body_length_m + interstage_length_m; }
@@ -41,7 +41,7 @@ struct Vehicle {
   double payload_adapter_mass_kg = 0;
   double fairing_length_m = 0;
   double fairing_mass_kg = 0;
-  double length_m = 0;        // stages with interstages and the fairing
+  double length_m = 0;  // stages with interstages and the fairing
   double gtow_kg = 0;
   ReuseDesign reuse;
 
