@@ -331,42 +331,59 @@ void set_number(config::Config& config, const std::string& path, double value, c
   apply_override(config, path, text, false, file, line);
 }
 
+namespace {
+
+// The study file's text into `study`, with the locations of its fields in `tree` (bad input throws
+// ConfigError at the first error's line).
+void parse_study_text(std::string_view study_text, const std::string& study_file, Study& study,
+                      pb::TextFormat::ParseInfoTree& tree) {
+  struct Collector : pb::io::ErrorCollector {
+    int line = 0;
+    std::string message;
+    void AddError(int l, int, const std::string& m) override {
+      if (message.empty()) line = l + 1, message = m;
+    }
+  } errors;
+  pb::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  parser.WriteLocationsTo(&tree);
+  if (!parser.ParseFromString(std::string(study_text), &study)) bad(study_file, errors.line, "", errors.message);
+}
+
+// The study's base problem, from its file (`base`) or inline (`base_config`, checked against the
+// config's range table), and its text in `base_text`.
+std::unique_ptr<config::Document> read_base_problem(const Study& study, const pb::TextFormat::ParseInfoTree& tree,
+                                                    const std::string& study_file,
+                                                    const std::function<std::string(const std::string&)>& read_base,
+                                                    std::string& base_text) {
+  if (study.has_base() == study.has_base_config())
+    bad(study_file, 1, "base", "a study names its base problem: base: \"FILE\" or base_config { ... }, one of them");
+  if (study.has_base()) {
+    base_text = read_base(study.base());
+    return config::Document::parse(base_text, study.base());
+  }
+  pb::TextFormat::PrintToString(study.base_config(), &base_text);
+  auto base = config::Document::from_config(study.base_config(), study_file);
+  if (const auto out = config::first_out_of_range(base->config())) {
+    const auto* field = Study::descriptor()->FindFieldByName("base_config");
+    bad(study_file,
+        line_in(tree.GetTreeForNested(field, -1), config::Config::descriptor(), out->path, line_of(&tree, field, -1)),
+        "base_config." + override_path(out->path), out->message);
+  }
+  return base;
+}
+
+}  // namespace
+
 StudyPlan plan_study(std::string_view study_text, const std::string& study_file,
                      const std::function<std::string(const std::string&)>& read_base) {
   Study study;
   pb::TextFormat::ParseInfoTree tree;
-  {
-    struct Collector : pb::io::ErrorCollector {
-      int line = 0;
-      std::string message;
-      void AddError(int l, int, const std::string& m) override {
-        if (message.empty()) line = l + 1, message = m;
-      }
-    } errors;
-    pb::TextFormat::Parser parser;
-    parser.RecordErrorsTo(&errors);
-    parser.WriteLocationsTo(&tree);
-    if (!parser.ParseFromString(std::string(study_text), &study)) bad(study_file, errors.line, "", errors.message);
-  }
+  parse_study_text(study_text, study_file, study, tree);
   const auto* sd = Study::descriptor();
   StudyPlan plan;
   plan.name = study.name();
-  if (study.has_base() == study.has_base_config())
-    bad(study_file, 1, "base", "a study names its base problem: base: \"FILE\" or base_config { ... }, one of them");
-  std::unique_ptr<config::Document> base;
-  if (study.has_base()) {
-    plan.base_text = read_base(study.base());
-    base = config::Document::parse(plan.base_text, study.base());
-  } else {
-    pb::TextFormat::PrintToString(study.base_config(), &plan.base_text);
-    base = config::Document::from_config(study.base_config(), study_file);
-    if (const auto out = config::first_out_of_range(base->config())) {
-      const auto* field = sd->FindFieldByName("base_config");
-      bad(study_file,
-          line_in(tree.GetTreeForNested(field, -1), config::Config::descriptor(), out->path, line_of(&tree, field, -1)),
-          "base_config." + override_path(out->path), out->message);
-    }
-  }
+  const auto base = read_base_problem(study, tree, study_file, read_base, plan.base_text);
   if (study.has_generations()) {
     if (study.generations() < 1)
       bad(study_file, line_of(&tree, sd->FindFieldByName("generations"), -1), "generations", "must be at least 1");
