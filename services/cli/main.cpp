@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"srlv: design, price and optimise small reusable launch vehicles"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", srlv::report::version_text());
+  app.set_version_flag("--version", srlv::version_text());
   srlv::cli::add_vehicle_command(app);
   srlv::cli::add_cost_command(app);
   srlv::cli::add_simulate_command(app);

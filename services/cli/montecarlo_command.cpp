@@ -228,7 +228,9 @@ void add_montecarlo_command(CLI::App& app) {
                   "Config file of a fixed design (its `sensitivity` block, or the default set)")
       ->required();
   cmd->add_option("--samples", o->samples, "Number of samples")->required()->check(CLI::Range(1L, 10000000L));
-  cmd->add_option("--seed", o->seed, "Seed: the same seed gives the same samples")->required();
+  cmd->add_option("--seed", o->seed, "Seed: the same seed gives the same samples")
+      ->required()
+      ->check(wire::kWholeNumber);
   cmd->add_option("--out", o->out_dir, "Directory for montecarlo.json, samples.csv and the plots")->required();
   cmd->add_option("--threads", o->threads, "Threads in this process (default: one per core)")
       ->check(CLI::Range(1u, 1024u));

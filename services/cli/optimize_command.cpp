@@ -71,11 +71,13 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Directory for the results");
   cmd->add_option("--resume", o->resume_dir, "Continue the campaign checkpointed in DIR (same config and seed)");
   cmd->add_option("--evaluators", o->evaluators,
-                  "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)");
+                  "Evaluator processes on loopback DDS (default: one per core; 0: threads in this process)")
+      ->check(CLI::Range(0, 256));
   wire::add_domain_option(*cmd, o->domain, "DDS domain id of the campaign");
   add_threads_option(*cmd, o->threads);
-  cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
-  cmd->add_option("--generations", o->generations, "Generations (overrides optimizer.generations)");
+  cmd->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)")->check(wire::kWholeNumber);
+  cmd->add_option("--generations", o->generations, "Generations (overrides optimizer.generations)")
+      ->check(wire::kGenerations);
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   wire::add_security_option(*cmd, o->security_dir);
   cmd->callback([o] {

@@ -23,13 +23,14 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Directory for study.csv, study.json, study.md and every variant's results");
   cmd->add_option("--resume", o->resume_dir, "Continue the study in DIR after an interruption (same study file)");
   cmd->add_option("--evaluators", o->evaluators,
-                  "Evaluator processes on loopback DDS shared by the campaigns (default: one per core; 0: threads)");
+                  "Evaluator processes on loopback DDS shared by the campaigns (default: one per core; 0: threads)")
+      ->check(CLI::Range(0, 256));
   wire::add_domain_option(*cmd, o->domain);
   wire::add_security_option(*cmd, *security_dir);
   add_threads_option(*cmd, o->threads);
   cmd->add_option("--generations", o->generations,
                   "Generations of every campaign (overrides the study's and the configs')")
-      ->check(CLI::PositiveNumber);
+      ->check(wire::kGenerations);
   cmd->add_flag("--json", o->json_output, "Print study.json on stdout");
   cmd->add_flag("--quiet", o->quiet, "No progress view");
   cmd->add_flag("--dry-run", o->dry_run,

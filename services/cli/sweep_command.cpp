@@ -346,14 +346,14 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--evaluators", o->study.evaluators,
                   "--reoptimize: evaluator processes on loopback DDS shared by the campaigns (default: one per core; "
                   "0: threads)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 256))
       ->needs(reoptimize);
   wire::add_domain_option(*cmd, o->study.domain, "--reoptimize: DDS domain id")->needs(reoptimize);
   wire::add_security_option(*cmd, o->security_dir)->needs(reoptimize);
   add_threads_option(*cmd, o->study.threads)->needs(reoptimize);
   cmd->add_option("--generations", o->study.generations,
                   "--reoptimize: generations of every campaign (overrides the config's)")
-      ->check(CLI::PositiveNumber)
+      ->check(wire::kGenerations)
       ->needs(reoptimize);
   cmd->add_flag("--quiet", o->study.quiet, "--reoptimize: no progress view")->needs(reoptimize);
   cmd->callback([o] {

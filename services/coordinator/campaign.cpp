@@ -425,7 +425,7 @@ struct Campaign::Run {
 CampaignResult Campaign::run(const ProgressHandler& on_progress, const std::atomic<bool>* stop) {
   const auto& s = *s_;
   fs::create_directories(s.out);
-  write_text(s.out / "version.txt", report::version_text() + "\n");  // the build that (last) wrote this folder
+  write_text(s.out / "version.txt", version_text() + "\n");  // the build that (last) wrote this folder
   Run r(s, on_progress, stop);
   r.start_evaluators();
   const auto [csv_bytes, elapsed_before_s] = s.o.resume ? r.restore() : std::pair<std::uint64_t, double>{0, 0};

@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
   app.add_option("--resume", resume_dir, "Continue the campaign checkpointed in DIR");
   app.add_option("--campaign", o.campaign, "Campaign id: the evaluators' --campaign")->required();
   srlv::wire::add_domain_option(app, o.domain);
-  app.add_option("--seed", o.seed, "Random seed");
-  app.add_option("--generations", o.generations, "Generations");
+  app.add_option("--seed", o.seed, "Random seed")->check(srlv::wire::kWholeNumber);
+  app.add_option("--generations", o.generations, "Generations")->check(srlv::wire::kGenerations);
   app.add_flag("--quiet", quiet, "No progress line");
   std::string security;
   srlv::wire::add_security_option(app, security);

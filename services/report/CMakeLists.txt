@@ -6,14 +6,6 @@ add_library(srlv_report_text STATIC text/load.cpp text/evaluation.cpp text/vehic
             text/flight_report.cpp text/text_table.cpp text/version.cpp)
 target_include_directories(srlv_report_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/text)
 target_link_libraries(srlv_report_text PUBLIC srlv_problem nlohmann_json::nlohmann_json PRIVATE srlv_warnings)
-# `srlv --version` and every results folder's version.txt: the project version and the git commit of the configured tree.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SRLV_GIT_COMMIT
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SRLV_GIT_COMMIT)
-  set(SRLV_GIT_COMMIT unknown)
-endif()
-set_source_files_properties(text/version.cpp PROPERTIES COMPILE_DEFINITIONS "SRLV_VERSION=\"${PROJECT_VERSION}\";SRLV_GIT_COMMIT=\"${SRLV_GIT_COMMIT}\"")
-
 # `srlv report` (html/): one self-contained HTML page per results folder (report.hpp): the HTML and
 # plot writers (gnuplot's svg terminal, run as a process) and one page function per kind of folder.
 add_library(srlv_report_html STATIC html/html.cpp html/plot.cpp html/report.cpp html/flight_section.cpp html/campaign_report.cpp

@@ -12,6 +12,7 @@
 
 #include "bus.hpp"
 #include "exit_status.hpp"
+#include "srlv/core/build_info.hpp"
 #include "srlv/core/error.hpp"
 
 namespace srlv::wire {
@@ -51,10 +52,23 @@ inline void use_security_on_domain(const std::string& security_dir, int domain) 
   use_security(security_dir);
 }
 
+// A seed or a count given on the command line: a whole number, not negative (CLI11 reads "-1" into an
+// unsigned option as 2^64 - 1 without a word).
+inline const CLI::Validator kWholeNumber(
+    [](std::string& text) {
+      const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string() : "must be a whole number, not negative: " + text;
+    },
+    "WHOLE");
+
+// The generations of a campaign, when a command overrides its config's.
+inline const CLI::Range kGenerations(1, 100000000);
+
 // Parses; on success applies the security folder (on the --domain given, if the app has one) and
 // returns nothing, otherwise the exit status.
 inline std::optional<int> parse_service_arguments(CLI::App& app, int argc, char** argv, const std::string& security_dir,
                                                   const std::string& name) {
+  app.set_version_flag("--version", version_text());
   try {
     app.parse(argc, argv);
     const CLI::Option* domain = app.get_option_no_throw("--domain");

@@ -97,6 +97,30 @@ with tempfile.TemporaryDirectory() as out_dir:
 # study (a campaign's folder, optimize's, is checked by tests/integration/lifecycle_test.py).
 version = run('--version')
 check(version.returncode == 0 and re.match(r'srlv \d+\.\d+\.\d+ \(git \w+\)\n$', version.stdout), f'srlv --version: {version.stdout!r}')
+# Every executable answers --version with the same text (DESIGN.md: the four executables).
+for service in ['srlv-coordinator', 'srlv-evaluator', 'srlv-monitor']:
+    r = subprocess.run([os.path.join(os.path.dirname(srlv), service), '--version'], capture_output=True, text=True, timeout=30)
+    check(r.returncode == 0 and r.stdout == version.stdout, f'{service} --version: exit {r.returncode}, {r.stdout!r} {r.stderr[-200:]!r}')
+
+# Options out of their range are bad input (exit 2) naming the option: a negative seed or count is not
+# read as 2^64 - 1, a campaign has at least one generation and at most 256 evaluator processes.
+reference = os.path.join(examples, 'reference_500kg_rp1.pbtxt')
+with tempfile.TemporaryDirectory() as scratch:
+    coordinator = os.path.join(os.path.dirname(srlv), 'srlv-coordinator')
+    for args, option in [(['optimize', '--config', reference, '--out', scratch, '--seed', '-1'], '--seed'),
+                         (['optimize', '--config', reference, '--out', scratch, '--evaluators', '-1'], '--evaluators'),
+                         (['optimize', '--config', reference, '--out', scratch, '--evaluators', '100000'], '--evaluators'),
+                         (['optimize', '--config', reference, '--out', scratch, '--generations', '0'], '--generations'),
+                         (['study', '--config', reference, '--out', scratch, '--evaluators', '-2'], '--evaluators'),
+                         (['montecarlo', '--config', reference, '--samples', '2', '--seed', '-5', '--out', scratch], '--seed'),
+                         ([coordinator, '--config', reference, '--campaign', 'c', '--out', scratch, '--seed', '-1'], '--seed'),
+                         ([coordinator, '--config', reference, '--campaign', 'c', '--out', scratch, '--generations', '0'],
+                          '--generations')]:
+        command = args if args[0] == coordinator else [srlv, *args]
+        r = subprocess.run(command, capture_output=True, text=True, timeout=60)
+        check(r.returncode == 2 and option in r.stderr, f'{" ".join(args[:1] + args[-2:])}: exit {r.returncode}, {r.stderr[-200:]!r}')
+    check(not os.listdir(scratch), f'an option refused still wrote {os.listdir(scratch)}')
+
 design = os.path.join(examples, 'reference_500kg_rp1_design.pbtxt')
 with tempfile.TemporaryDirectory() as work:
     study = os.path.join(work, 'study.pbtxt')

@@ -5,8 +5,6 @@
 
 namespace srlv::report {
 
-std::string version_text() { return std::string("srlv ") + SRLV_VERSION + " (git " + SRLV_GIT_COMMIT + ")"; }
-
 void write_version_file(const std::filesystem::path& dir) {
   const auto path = dir / "version.txt";
   std::ofstream out(path, std::ios::trunc);

@@ -1,13 +1,12 @@
 #pragma once
-// The version of this build, as `srlv --version` prints it and every results folder keeps it
-// (version.txt): the project version and the git commit of the configured tree.
+// version.txt: the build (srlv/core/build_info.hpp) that wrote a results folder.
 
 #include <filesystem>
 #include <string>
 
-namespace srlv::report {
+#include "srlv/core/build_info.hpp"
 
-std::string version_text();  // "srlv 0.1.0 (git 0123456789ab)"
+namespace srlv::report {
 
 // DIR/version.txt: version_text() and a newline, the build that (last) wrote the results folder DIR
 // (simulate --out, sweep, sensitivity, montecarlo, study; a campaign's folder writes its own, durably).
