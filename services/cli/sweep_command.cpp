@@ -5,7 +5,7 @@
 //
 // srlv sweep --config PROBLEM --out DIR --reoptimize [--parameter P] [--values V,...] [--security DIR]: the problem
 // re-optimised at each point of one swept cost parameter, and its expendable twin re-optimised too,
-// as a study over the evaluator pool (services/cli/study.hpp, the runner of `srlv study`): the
+// as a study over the evaluator pool (services/coordinator/study_runner.hpp, the runner of `srlv study`): the
 // study's tables in DIR, the sweep's CSV, plot and sweep.json from the points' optima.
 #include <fmt/format.h>
 
