@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,6 +22,7 @@
 #include "commands.hpp"
 #include "load.hpp"
 #include "optimize.hpp"
+#include "plot.hpp"
 #include "service_arguments.hpp"
 #include "srlv/config/read_cost.hpp"
 #include "srlv/core/error.hpp"
@@ -166,10 +166,7 @@ nlohmann::json write_outputs(const study::SweepReport& report, const fs::path& d
       for (std::size_t i = 0; i < report.grid.reuses.size(); ++i)
         dat << fmt::format("{},{},{:.6f}\n", report.grid.reuses[i], k, report.grid.price_per_flight[k][i]);
   }
-  std::ofstream(dir / "sweep.gp") << gnuplot_script(report);
-  const std::string command = fmt::format("cd '{}' && gnuplot sweep.gp", dir.string());
-  if (std::system(command.c_str()) != 0)
-    std::cerr << "warning: gnuplot failed: no plots (the CSVs and sweep.gp are there)\n";
+  report::run_gnuplot(dir.string(), "sweep", gnuplot_script(report));
   return json;
 }
 
@@ -183,7 +180,7 @@ void print_break_even(const study::SweepReport& report) {
 int run_sweep(const SweepOptions& o) {
   const auto doc = report::load_config(o.config_path);
   const auto inputs =
-      problem::read_problem_inputs(*doc, problem::InputsOf::fixed_design, problem::FlightInputsOf::none);
+      problem::read_problem_inputs(*doc, config::FreeParameters::refused, problem::FlightInputsOf::none);
   const auto& design = inputs.design.vehicle;
   const auto& parameters = inputs.models.cost;
   if (design.reuse.mode == ReuseMode::expendable)

@@ -3,7 +3,6 @@
 #include "campaign.hpp"
 
 #include <fmt/format.h>
-#include <google/protobuf/text_format.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,7 +14,6 @@
 #include <fstream>
 #include <iostream>
 #include <random>
-#include <sstream>
 #include <thread>
 
 #include "bus.hpp"
@@ -28,10 +26,7 @@
 #include "srlv/checkpoint.pb.h"
 #include "srlv/core/error.hpp"
 #include "srlv/optimization/archipelago.hpp"
-#include "srlv/optimization/harmony_search.hpp"
-#include "srlv/optimization/thread_evaluator.hpp"
 #include "srlv/problem/launcher_problem.hpp"
-#include "srlv/problem/reuse_problem.hpp"
 #include "version.hpp"
 
 namespace srlv::coordinator {

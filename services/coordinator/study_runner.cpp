@@ -21,6 +21,7 @@
 #include "bus.hpp"
 #include "campaign.hpp"
 #include "campaign_evaluators.hpp"
+#include "exit_status.hpp"
 #include "srlv/core/error.hpp"
 #include "srlv/study/study.hpp"
 #include "version.hpp"
@@ -397,12 +398,12 @@ int run_study(const StudyOptions& o, const StudySource& source, const std::atomi
       for (const auto& [path, value] : v.overrides) overrides += fmt::format(" {}={}", path, value);
       std::cout << fmt::format("{}:{}{}\n", v.name, overrides.empty() ? " (the base)" : "", overrides);
     }
-    return kStudyOk;
+    return wire::kExitOk;
   }
   const auto errors = run_campaigns(o, prepared, static_cast<std::size_t>(plan.parallel_campaigns), stop);
   if (stop) {
     std::cerr << "interrupted: continue with " << source.resume_command << " --resume " << out.string() << '\n';
-    return kStudyOk;
+    return wire::kExitOk;
   }
   for (const auto& [k, why] : errors) {
     std::cerr << "variant " << plan.variants[k].name << " failed: " << why << '\n';
@@ -415,7 +416,7 @@ int run_study(const StudyOptions& o, const StudySource& source, const std::atomi
   } else if (o.print_tables) {
     std::cout << read_file(out / "study.md", "study.md");
   }
-  return errors.empty() ? kStudyOk : kStudyVariantFailed;
+  return errors.empty() ? wire::kExitOk : wire::kExitFailure;
 }
 
 }  // namespace srlv::coordinator

@@ -33,11 +33,8 @@ struct StudySource {
 // The study file at `path` (its base relative to its folder).
 StudySource read_study_file(const std::string& path);
 
-inline constexpr int kStudyOk = 0;
-inline constexpr int kStudyVariantFailed = 1;
-
 // Runs the study until it ends or `stop` is set (the campaigns then checkpoint and stop); returns
-// kStudyOk, or kStudyVariantFailed when a variant failed. Bad input throws ConfigError.
+// wire::kExitOk, or wire::kExitFailure when a variant failed. Bad input throws ConfigError.
 int run_study(const StudyOptions& options, const StudySource& study, const std::atomic<bool>& stop);
 
 }  // namespace srlv::coordinator

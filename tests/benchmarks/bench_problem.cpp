@@ -5,9 +5,7 @@
 // the middle of every range (build, price and fly the ascent).
 #include <benchmark/benchmark.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "srlv/problem/launcher_problem.hpp"
 
@@ -15,10 +13,8 @@ namespace {
 
 const srlv::problem::LauncherProblem& reference_problem() {
   static const auto problem = [] {
-    std::ifstream f(SRLV_EXAMPLES_DIR "/reference_500kg_rp1.pbtxt");
-    std::stringstream text;
-    text << f.rdbuf();
-    const auto doc = srlv::config::Document::parse(text.str(), "reference_500kg_rp1.pbtxt");
+    const std::string path = SRLV_EXAMPLES_DIR "/reference_500kg_rp1.pbtxt";
+    const auto doc = srlv::config::Document::parse(srlv::config::read_config_file(path), path);
     return std::make_unique<srlv::problem::LauncherProblem>(*doc, srlv::problem::launcher_settings_of(*doc));
   }();
   return *problem;

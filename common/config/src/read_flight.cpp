@@ -224,7 +224,7 @@ void read_return_plan(const Document& doc, const VehicleDesign& design, const Pa
 
 FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design, ReturnInputs return_inputs,
                                 FreeParameters free) {
-  const bool free_allowed = return_inputs == ReturnInputs::check || free == FreeParameters::mid_range;
+  const bool free_allowed = free == FreeParameters::mid_range;
   const ParamReader param = [&](const Parameter& p, const FieldPath& path) {
     return param_value(doc, p, path, free_allowed);
   };
@@ -242,7 +242,7 @@ void check_flight_inputs(const Document& doc) {
   probe.reuse = read_reuse(doc);
   probe.stages.resize(1);
   probe.stages.front().engines = c.stage_size() > 0 && c.stage(0).has_engines() ? c.stage(0).engines() : 1;
-  read_flight_inputs(doc, probe, ReturnInputs::check);
+  read_flight_inputs(doc, probe, ReturnInputs::read, FreeParameters::mid_range);
 }
 
 }  // namespace srlv::config

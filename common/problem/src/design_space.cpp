@@ -108,12 +108,13 @@ DesignSpace::Variable DesignSpace::variable_of(std::string_view field) {
   throw InputError(fmt::format("the design parameter {} cannot be free", field));
 }
 
-void DesignSpace::apply(std::span<const double> x, VehicleDesign& design, config::FlightInputs& flight,
-                        const std::vector<bool>& diameter_of_stage_below) const {
+void DesignSpace::apply(std::span<const double> x, DesignInputs& inputs) const {
   if (x.size() != entries_.size())
     throw std::invalid_argument(
         fmt::format("a design vector of {} values for {} free parameters", x.size(), entries_.size()));
   using V = Variable;
+  auto& design = inputs.vehicle;
+  auto& flight = inputs.flight;
   auto& plan = flight.plan;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const auto& e = entries_[i];
@@ -151,7 +152,7 @@ void DesignSpace::apply(std::span<const double> x, VehicleDesign& design, config
     }
   }
   for (std::size_t k = 1; k < design.stages.size(); ++k)
-    if (k < diameter_of_stage_below.size() && diameter_of_stage_below[k])
+    if (k < inputs.diameter_of_stage_below.size() && inputs.diameter_of_stage_below[k])
       design.stages[k].diameter_m = design.stages[k - 1].diameter_m;
 }
 

@@ -30,21 +30,33 @@ bool flies_return(Flights flights, const ReturnPlan& plan, const AscentResult& a
 
 }  // namespace
 
-ProblemInputs read_problem_inputs(const config::Document& doc, InputsOf what, FlightInputsOf flight) {
+ProblemModels read_problem_models(const config::Document& doc, CerTable cers) {
   const auto cost = config::read_cost_parameters(doc);
-  ProblemInputs in{
-      ProblemModels{config::with_config_prices(doc, PropellantCatalog::builtin()), config::read_model_constants(doc),
-                    cost, CerTable::builtin(), MoneyConverter(cost.currency, cost.year), read_vehicle_limits(doc)},
-      {}};
-  const auto free = what == InputsOf::problem ? config::FreeParameters::mid_range : config::FreeParameters::refused;
-  in.design.vehicle = config::read_vehicle_design(doc, in.models.propellants, free);
+  return {config::with_config_prices(doc, PropellantCatalog::builtin()),
+          config::read_model_constants(doc),
+          cost,
+          std::move(cers),
+          MoneyConverter(cost.currency, cost.year),
+          read_vehicle_limits(doc)};
+}
+
+DesignInputs read_design_inputs(const config::Document& doc, const PropellantCatalog& propellants,
+                                config::FreeParameters free, FlightInputsOf flight) {
+  DesignInputs in;
+  in.vehicle = config::read_vehicle_design(doc, propellants, free);
   if (flight != FlightInputsOf::none)
-    in.design.flight = config::read_flight_inputs(
-        doc, in.design.vehicle,
-        flight == FlightInputsOf::ascent ? config::ReturnInputs::skip : config::ReturnInputs::read, free);
+    in.flight = config::read_flight_inputs(
+        doc, in.vehicle, flight == FlightInputsOf::ascent ? config::ReturnInputs::skip : config::ReturnInputs::read,
+        free);
   for (int k = 0; k < doc.config().stage_size(); ++k)
-    in.design.diameter_of_stage_below.push_back(k > 0 && !doc.config().stage(k).has_stage_diameter_m());
+    in.diameter_of_stage_below.push_back(k > 0 && !doc.config().stage(k).has_stage_diameter_m());
   return in;
+}
+
+ProblemInputs read_problem_inputs(const config::Document& doc, config::FreeParameters free, FlightInputsOf flight) {
+  auto models = read_problem_models(doc);
+  auto design = read_design_inputs(doc, models.propellants, free, flight);
+  return {std::move(models), std::move(design)};
 }
 
 std::optional<std::string> vehicle_limit_fault(const Vehicle& v, const VehicleLimits& limits,
@@ -96,12 +108,9 @@ EvaluationOutput evaluate(const ProblemModels& models, const DesignInputs& desig
   out.price_per_flight = models.money.from_keur2015(out.cost->price_per_flight);
   if (options.flights == Flights::none) return out;
 
-  auto settings = flight.settings;
-  settings.stop_at_first_violation = options.stop_at_first_violation;
-  settings.record_history = options.record_history;
-  const auto& ascent = out.ascent.emplace(simulate_ascent(v, flight.mission, settings));
+  const auto& ascent = out.ascent.emplace(simulate_ascent(v, flight.mission, flight.settings));
   if (flies_return(options.flights, flight.plan, ascent))
-    out.descent = simulate_return(v, flight.mission, ascent, flight.plan, settings);
+    out.descent = simulate_return(v, flight.mission, ascent, flight.plan, flight.settings);
   return out;
 }
 

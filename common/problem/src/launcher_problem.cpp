@@ -58,8 +58,10 @@ LauncherProblem::LauncherProblem(const config::Document& doc, LauncherProblemSet
   // What the flight needs to its end (the return included) is checked now, on the config as written,
   // so that a problem lacking it is refused, with its file:line, before a campaign starts.
   config::check_flight_inputs(doc);
-  auto inputs = read_problem_inputs(
-      doc, InputsOf::problem, settings.coupled_return ? FlightInputsOf::ascent_and_return : FlightInputsOf::ascent);
+  auto inputs =
+      read_problem_inputs(doc, config::FreeParameters::mid_range,
+                          settings.coupled_return ? FlightInputsOf::ascent_and_return : FlightInputsOf::ascent);
+  inputs.design.flight.settings.stop_at_first_violation = true;  // a violation decides the fitness (Eq. 6.2)
   DesignSpace space(doc, settings.coupled_return ? Scope::everything : Scope::vehicle_and_ascent);
   p_ = std::make_unique<Prepared>(Prepared{doc.config(), std::move(space), settings, std::move(inputs)});
 }
@@ -72,11 +74,10 @@ config::Config LauncherProblem::filled(std::span<const double> x) const { return
 
 Evaluation LauncherProblem::evaluate(std::span<const double> x) const {
   DesignInputs candidate = p_->inputs.design;
-  p_->space.apply(x, candidate.vehicle, candidate.flight, candidate.diameter_of_stage_below);
+  p_->space.apply(x, candidate);
   const auto& s = p_->settings;
   const EvaluationOptions options{.flights = s.coupled_return ? Flights::return_after_orbit : Flights::ascent,
-                                  .candidate = true,
-                                  .stop_at_first_violation = true};
+                                  .candidate = true};
   return launcher_fitness(problem::evaluate(p_->inputs.models, candidate, options), candidate.flight, s);
 }
 

@@ -36,7 +36,7 @@ ReuseProblem::ReuseProblem(const config::Document& doc) {
   // The return's own parameters are free here: read at mid-range, then set by each candidate. The
   // landing-burn start, when free, is solved inside every evaluation (the stage stops at the
   // ground) rather than searched: the search then only has to bring the stage over its target.
-  auto inputs = read_problem_inputs(doc, InputsOf::problem);
+  auto inputs = read_problem_inputs(doc, config::FreeParameters::mid_range);
   DesignSpace space(doc, Scope::return_trajectory, {"landing_burn_start_altitude_m"});
   const EvaluationOptions ascent_only{.flights = Flights::ascent};
   auto flown = problem::evaluate(inputs, ascent_only);
@@ -54,7 +54,7 @@ config::Config ReuseProblem::filled(std::span<const double> x) const { return p_
 ReuseEvaluation ReuseProblem::evaluate(std::span<const double> x) const {
   ReuseEvaluation out;
   DesignInputs candidate = p_->design;
-  p_->space.apply(x, candidate.vehicle, candidate.flight, candidate.diameter_of_stage_below);
+  p_->space.apply(x, candidate);
   const auto& flight = candidate.flight;
   if (return_plan_fault(flight.plan)) {
     out.fitness = {{kNotFlownFitness, kNotFlownFitness, kNotFlownFitness},

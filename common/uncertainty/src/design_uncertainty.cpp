@@ -204,11 +204,12 @@ bool vehicle_depends_on(const std::vector<ParameterSource>& parameters) {
 
 DesignOutcome evaluate_design(const config::Document& doc, const CerTable& cers, bool fly) {
   DesignOutcome out;
-  auto inputs =
-      problem::read_problem_inputs(doc, problem::InputsOf::fixed_design,
-                                   fly ? problem::FlightInputsOf::ascent_and_return : problem::FlightInputsOf::none);
-  inputs.models.cers = cers;
-  auto e = problem::evaluate(inputs, {.flights = fly ? problem::Flights::ascent_and_return : problem::Flights::none});
+  const auto models = problem::read_problem_models(doc, cers);
+  const auto design =
+      problem::read_design_inputs(doc, models.propellants, config::FreeParameters::refused,
+                                  fly ? problem::FlightInputsOf::ascent_and_return : problem::FlightInputsOf::none);
+  auto e = problem::evaluate(models, design,
+                             {.flights = fly ? problem::Flights::ascent_and_return : problem::Flights::none});
   if (!e.built()) {
     out.reason = e.infeasible_reason;
     return out;
@@ -222,7 +223,7 @@ DesignOutcome evaluate_design(const config::Document& doc, const CerTable& cers,
     out.flown = true;
     out.orbit_reached = ascent.orbit_reached;
     if (!ascent.orbit_reached) out.reason = ascent.reason;
-    if (inputs.design.vehicle.reuse.mode != ReuseMode::expendable) {
+    if (design.vehicle.reuse.mode != ReuseMode::expendable) {
       out.landed = e.descent && e.descent->landed;
       if (!*out.landed && out.reason.empty()) out.reason = e.descent ? e.descent->reason : "no return flown";
     }

@@ -82,7 +82,7 @@ FlightFacts flight_facts(const fs::path& config_path) {
   }
   try {
     const auto doc = load_config(config_path.string());
-    const auto inputs = problem::read_problem_inputs(*doc, problem::InputsOf::problem).design.flight;
+    const auto inputs = problem::read_problem_inputs(*doc, config::FreeParameters::mid_range).design.flight;
     f.ascent = inputs.mission.ascent;
     f.descent = inputs.plan.descent;
     f.mode = inputs.plan.mode;

@@ -8,7 +8,7 @@ namespace srlv::report {
 PricedOrInfeasible price_config(const std::string& config_path) { return price_design(*load_config(config_path)); }
 
 PricedOrInfeasible price_design(const config::Document& doc) {
-  const auto inputs = problem::read_problem_inputs(doc, problem::InputsOf::fixed_design, problem::FlightInputsOf::none);
+  const auto inputs = problem::read_problem_inputs(doc, config::FreeParameters::refused, problem::FlightInputsOf::none);
   const problem::EvaluationOptions price_only{.flights = problem::Flights::none};
   const auto priced = problem::evaluate(inputs, price_only);
   if (!priced.built()) return {std::nullopt, priced.infeasible_reason};

@@ -176,9 +176,9 @@ std::optional<FlightResult> fly_config(const std::string& config_path, const std
 
 std::optional<FlightResult> fly_design(const config::Document& doc, const std::string& out_dir,
                                        std::string* infeasible_reason) {
-  const auto inputs = problem::read_problem_inputs(doc, problem::InputsOf::fixed_design);
-  const auto flown =
-      problem::evaluate(inputs, {.flights = problem::Flights::ascent_and_return, .record_history = !out_dir.empty()});
+  auto inputs = problem::read_problem_inputs(doc, config::FreeParameters::refused);
+  inputs.design.flight.settings.record_history = !out_dir.empty();
+  const auto flown = problem::evaluate(inputs, {.flights = problem::Flights::ascent_and_return});
   if (!flown.built()) {
     if (infeasible_reason) *infeasible_reason = flown.infeasible_reason;
     return std::nullopt;

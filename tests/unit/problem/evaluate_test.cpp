@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "srlv/problem/design_space.hpp"
 #include "srlv/problem/evaluate.hpp"
@@ -21,10 +19,7 @@ namespace {
 
 std::unique_ptr<config::Document> example(const std::string& name) {
   const std::string path = std::string(SRLV_EXAMPLES_DIR) + "/" + name;
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return config::Document::parse(text.str(), path);
+  return config::Document::parse(config::read_config_file(path), path);
 }
 
 // A vector at `at` of every range (0: the lower bounds, 1: the upper).
@@ -46,15 +41,16 @@ TEST(DesignSpaceApply, EqualsReadingTheConfigWithTheVectorFixed) {
   // The reference problem in the coupled mode (every stage and return parameter free): for vectors
   // across the ranges, the shortcut and the readers give the same inputs, bit for bit.
   auto doc = example("reference_500kg_rp1.pbtxt");
-  const auto inputs = read_problem_inputs(*doc, InputsOf::problem);
+  const auto inputs = read_problem_inputs(*doc, config::FreeParameters::mid_range);
   const DesignSpace space(*doc, Scope::everything);
   ASSERT_EQ(space.size(), 26u);  // 21 of the vehicle and ascent (Table 6.4), 5 of the return
   for (const double at : {0.1, 0.5, 0.9}) {
     const auto x = at_fraction(space, at);
     auto applied = inputs.design;
-    space.apply(x, applied.vehicle, applied.flight, applied.diameter_of_stage_below);
+    space.apply(x, applied);
     const auto filled = config::Document::from_config(space.fill(doc->config(), x), doc->file_name());
-    const auto read = read_problem_inputs(*filled, InputsOf::problem);  // nothing free is left: every value as given
+    const auto read =
+        read_problem_inputs(*filled, config::FreeParameters::mid_range);  // nothing free is left: every value as given
     ASSERT_EQ(applied.vehicle.stages.size(), read.design.vehicle.stages.size());
     for (std::size_t k = 0; k < applied.vehicle.stages.size(); ++k)
       expect_equal_members(applied.vehicle.stages[k], read.design.vehicle.stages[k], &StageDesign::chamber_pressure_Pa,
@@ -77,11 +73,11 @@ TEST(DesignSpaceApply, AnUpperStageWithoutItsOwnDiameterTakesTheStageBelows) {
   auto config = doc->config();
   config.mutable_stage(1)->clear_stage_diameter_m();
   const auto tied = config::Document::from_config(config, doc->file_name());
-  const auto inputs = read_problem_inputs(*tied, InputsOf::problem, FlightInputsOf::ascent);
+  const auto inputs = read_problem_inputs(*tied, config::FreeParameters::mid_range, FlightInputsOf::ascent);
   const DesignSpace space(*tied, Scope::vehicle_and_ascent);
   ASSERT_EQ(space.size(), 20u);  // one diameter for the vehicle
   auto applied = inputs.design;
-  space.apply(at_fraction(space, 0.25), applied.vehicle, applied.flight, applied.diameter_of_stage_below);
+  space.apply(at_fraction(space, 0.25), applied);
   EXPECT_EQ(applied.vehicle.stages[0].diameter_m, 1.375);  // 1 + 0.25 (2.5 - 1), Table 6.4's range
   EXPECT_EQ(applied.vehicle.stages[1].diameter_m, 1.375);
 }
@@ -115,22 +111,24 @@ TEST(LauncherProblem, ACandidateBreakingADesignRuleIsInfeasibleWithItsReason) {
   EXPECT_NE(e.reason.find("do not pack within the stage diameter 1 m"), std::string::npos) << e.reason;
 }
 
-TEST(Evaluate, AFixedDesignIsPricedAndFlownWithItsReturn) {
-  // The SES-10 example (Table 4.1), a reusable Falcon 9 FT: built, priced in the config's currency,
-  // flown to orbit and its first stage back (the return is flown whenever the design is reusable).
+TEST(Evaluate, FliesWhatItIsAskedAndPricesTheSameWhateverItFlies) {
+  // The SES-10 example (Table 4.1), a reusable Falcon 9 FT: the return is flown with
+  // Flights::ascent_and_return (the commands'), never with Flights::ascent or Flights::none, and the
+  // price does not depend on the flights (the cost model sees the vehicle only).
   const auto doc = example("falcon9_ft_ses10.pbtxt");
-  const auto inputs = read_problem_inputs(*doc, InputsOf::fixed_design);
-  const auto e = evaluate(inputs, {.flights = Flights::ascent_and_return});
-  ASSERT_TRUE(e.built()) << e.infeasible_reason;
-  EXPECT_GT(e.price_per_flight, 0);
-  EXPECT_EQ(e.price_per_flight,
-            inputs.models.money.from_keur2015(e.cost->price_per_flight));  // k USD 2018, not k EUR 2015
-  EXPECT_NE(e.price_per_flight, e.cost->price_per_flight);
-  ASSERT_TRUE(e.ascent);
-  EXPECT_TRUE(e.descent);
+  const auto inputs = read_problem_inputs(*doc, config::FreeParameters::refused);
+  const auto both = evaluate(inputs, {.flights = Flights::ascent_and_return});
+  ASSERT_TRUE(both.built()) << both.infeasible_reason;
+  EXPECT_TRUE(both.ascent);
+  EXPECT_TRUE(both.descent);
+  const auto ascent = evaluate(inputs, {.flights = Flights::ascent});
+  EXPECT_TRUE(ascent.ascent);
+  EXPECT_FALSE(ascent.descent);
   const auto priced_only = evaluate(inputs, {.flights = Flights::none});
   EXPECT_FALSE(priced_only.ascent);
-  EXPECT_EQ(priced_only.price_per_flight, e.price_per_flight);
+  EXPECT_FALSE(priced_only.descent);
+  EXPECT_EQ(priced_only.price_per_flight, both.price_per_flight);
+  EXPECT_EQ(ascent.price_per_flight, both.price_per_flight);
 }
 
 }  // namespace

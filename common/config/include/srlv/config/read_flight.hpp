@@ -17,13 +17,13 @@ struct FlightInputs {
   FlightSettings settings;
 };
 
-// read: everything the flight needs, fixed; skip: the ascent alone (the return's parameters may be
-// free); check: everything, free parameters taken at the middle of their ranges, to refuse a
-// problem that lacks what a later phase needs before its campaign starts.
-enum class ReturnInputs { read, skip, check };
+// read: everything the flight needs, the return included; skip: the ascent alone (the return's
+// parameters are not read).
+enum class ReturnInputs { read, skip };
 
-// With FreeParameters::mid_range (a problem to optimise), free parameters read as the middle of their
-// ranges, placeholders for each candidate's values (DesignSpace::apply).
+// With FreeParameters::mid_range (a problem to optimise, or checked before its campaign), free
+// parameters read as the middle of their ranges, placeholders for each candidate's values
+// (DesignSpace::apply).
 FlightInputs read_flight_inputs(const Document& doc, const VehicleDesign& design,
                                 ReturnInputs return_inputs = ReturnInputs::read,
                                 FreeParameters free = FreeParameters::refused);

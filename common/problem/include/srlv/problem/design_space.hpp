@@ -16,6 +16,13 @@
 
 namespace srlv::problem {
 
+// What a candidate sets: the vehicle design and its flight inputs (mission, return plan, settings).
+struct DesignInputs {
+  VehicleDesign vehicle;
+  config::FlightInputs flight;
+  std::vector<bool> diameter_of_stage_below;  // per stage: no stage_diameter_m of its own (DESIGN.md)
+};
+
 enum class Scope {
   vehicle_and_ascent,  // the stages' parameters (loop 1 of section 6.2)
   return_trajectory,   // the reuse block's (loop 2)
@@ -35,12 +42,11 @@ class DesignSpace {
   // The config with the vector's values fixed in place of the free parameters it covers.
   config::Config fill(const config::Config& base, std::span<const double> x) const;
 
-  // The vector's values set into a design and its flight inputs read from the same config (with
-  // FreeParameters::mid_range and ReturnInputs::check or skip), converted as the readers convert
-  // them (bar to Pa, deg to rad), so that the result equals reading `fill(base, x)`. An upper stage
-  // in `diameter_of_stage_below` takes the diameter of the stage below, as the reader gives it.
-  void apply(std::span<const double> x, VehicleDesign& design, config::FlightInputs& flight,
-             const std::vector<bool>& diameter_of_stage_below) const;
+  // The vector's values set into a design read from the same config with its free parameters as
+  // placeholders (FreeParameters::mid_range), converted as the readers convert them (bar to Pa, deg to
+  // rad), so that the result equals reading `fill(base, x)`. An upper stage without a diameter of its
+  // own takes the diameter of the stage below, as the reader gives it.
+  void apply(std::span<const double> x, DesignInputs& design) const;
 
  private:
   // What a free parameter sets (the Stage and Reuse fields of config.proto that are Parameters).

@@ -18,6 +18,7 @@
 #include "srlv/config/read_vehicle.hpp"
 #include "srlv/cost/cost_model.hpp"
 #include "srlv/cost/money.hpp"
+#include "srlv/problem/design_space.hpp"
 #include "srlv/trajectory/simulate.hpp"
 
 namespace srlv::problem {
@@ -40,24 +41,23 @@ struct ProblemModels {
   VehicleLimits limits;
 };
 
-// What a candidate sets: the vehicle design and its flight inputs (mission, return plan, settings).
-struct DesignInputs {
-  VehicleDesign vehicle;
-  config::FlightInputs flight;
-  std::vector<bool> diameter_of_stage_below;  // per stage: no stage_diameter_m of its own (DESIGN.md)
-};
-
 struct ProblemInputs {
   ProblemModels models;
   DesignInputs design;
 };
 
-// A design to build and fly (every parameter fixed, checked as the commands check it), or a problem
-// to optimise (free parameters at mid-range, placeholders for the candidates' values).
-enum class InputsOf { fixed_design, problem };
 // What of the flight is read: nothing (a vehicle and its price), the ascent, or the return as well.
 enum class FlightInputsOf { none, ascent, ascent_and_return };
-ProblemInputs read_problem_inputs(const config::Document& doc, InputsOf what,
+
+// The models of a config; `cers` replaces the built-in CER table (a Monte Carlo sample's errors).
+ProblemModels read_problem_models(const config::Document& doc, CerTable cers = CerTable::builtin());
+// The design of a config: a design to build and fly (FreeParameters::refused: every parameter fixed,
+// checked as the commands check it), or a problem to optimise (mid_range: free parameters at the
+// middle of their ranges, placeholders for the candidates' values, DesignSpace::apply).
+DesignInputs read_design_inputs(const config::Document& doc, const PropellantCatalog& propellants,
+                                config::FreeParameters free, FlightInputsOf flight = FlightInputsOf::ascent_and_return);
+// Both.
+ProblemInputs read_problem_inputs(const config::Document& doc, config::FreeParameters free,
                                   FlightInputsOf flight = FlightInputsOf::ascent_and_return);
 
 // Which flights an evaluation flies.
@@ -70,12 +70,12 @@ enum class Flights {
 
 struct EvaluationOptions {
   Flights flights = Flights::ascent_and_return;
-  bool candidate = false;                // a candidate of the optimiser: design rules, vehicle limits and the
-                                         // bottom stage's nozzle within the stage hold (else infeasible) and
-                                         // evaluation stops at the first that fails
-  bool stop_at_first_violation = false;  // end the ascent at its first path-constraint violation
-  bool record_history = false;           // keep the time histories
+  bool candidate = false;  // a candidate of the optimiser: design rules, vehicle limits and the bottom
+                           // stage's nozzle within the stage hold (else infeasible) and evaluation
+                           // stops at the first that fails
 };
+// (The flights' settings, e.g. record_history and stop_at_first_violation, are the design's
+// flight.settings.)
 
 struct EvaluationOutput {
   std::string infeasible_reason;      // non-empty: the vehicle was not built, or broke a rule or limit
